@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+file(GLOB _bench CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${_bench})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE icebond_scenes benchmark::benchmark)
+endforeach()

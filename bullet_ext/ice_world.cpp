@@ -1,0 +1,299 @@
+#include "bullet_ext/ice_world.h"
+
+#include <BulletCollision/CollisionShapes/btCollisionShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "bullet_ext/bullet_eigen.h"
+#include "bullet_ext/shape_contact.h"
+#include "ice/validation.h"
+
+namespace icebond::btx {
+
+void IceWorldConfig::validate() const {
+  requireRange("dt", timeStep, 0.0, false, 10.0, true);
+  particles.validate();
+  if (finiteCheckInterval < 0) throw ParameterError("parameter 'finite-check-interval' must be >= 0");
+}
+
+const char* PhaseTimings::name(int phase) {
+  static const char* names[] = {"particles", "bodies", "participants", "integrate", "bullet", "commit"};
+  return phase >= 0 && phase < Count ? names[phase] : "?";
+}
+
+detail::BulletCore::BulletCore()
+    : collisionConfiguration(std::make_unique<btDefaultCollisionConfiguration>()),
+      dispatcher(std::make_unique<btCollisionDispatcher>(collisionConfiguration.get())),
+      broadphase(std::make_unique<btDbvtBroadphase>()),
+      solver(std::make_unique<btSequentialImpulseConstraintSolver>()) {}
+
+// A Bullet body that touches ice: its flattened shape leaves, contact history and wrench.
+struct IceWorld::IceBody {
+  struct Leaf {
+    const btCollisionShape* shape;
+    btTransform local;  // leaf shape -> body frame
+  };
+  btRigidBody* body = nullptr;
+  ice::Material material;
+  std::vector<ice::HertzPairMaterial> pair;  // per particle material
+  std::vector<Leaf> leaves;
+  Wrench wrench;
+  std::size_t contacts = 0;
+  // tangential-spring history, sorted by key = (leaf << 32) | particle
+  std::vector<std::uint64_t> keys, nextKeys;
+  std::vector<Eigen::Vector3d> springs, nextSprings;
+  // per-candidate scratch (reused every step: no allocation in steady state)
+  std::vector<std::uint32_t> candidates;
+  std::vector<std::uint8_t> touching;
+  std::vector<Eigen::Vector3d> force, arm, spring;
+};
+
+namespace {
+void flattenShape(const btCollisionShape* shape, const btTransform& local,
+                  std::vector<std::pair<const btCollisionShape*, btTransform>>& out) {
+  if (shape->isCompound()) {
+    const auto* compound = static_cast<const btCompoundShape*>(shape);
+    for (int c = 0; c < compound->getNumChildShapes(); ++c)
+      flattenShape(compound->getChildShape(c), local * compound->getChildTransform(c), out);
+  } else {
+    out.emplace_back(shape, local);
+  }
+}
+}  // namespace
+
+IceWorld::IceWorld(IceWorldConfig config)
+    : detail::BulletCore(),
+      btDiscreteDynamicsWorld(dispatcher.get(), broadphase.get(), solver.get(), collisionConfiguration.get()),
+      m_config(std::move(config)),
+      m_particles(m_config.particles) {
+  m_config.validate();
+  setGravity(toBullet(m_config.particles.gravity));
+}
+
+IceWorld::~IceWorld() {
+  for (auto& b : m_ownedBodies) removeRigidBody(b.get());
+}
+
+btRigidBody& IceWorld::createBody(std::unique_ptr<btCollisionShape> shape, BodyKind kind, double mass,
+                                  const btTransform& pose, const ice::Material* iceMaterial) {
+  if (!shape) throw ParameterError("createBody: no collision shape");
+  btVector3 inertia(0, 0, 0);
+  double m = 0.0;
+  if (kind == BodyKind::Dynamic) {
+    requirePositive("body mass", mass);
+    m = mass;
+    shape->calculateLocalInertia(m, inertia);
+  }
+  btRigidBody::btRigidBodyConstructionInfo info(m, nullptr, shape.get(), inertia);
+  info.m_startWorldTransform = pose;
+  auto body = std::make_unique<btRigidBody>(info);
+  if (kind == BodyKind::Kinematic) {
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    body->setActivationState(DISABLE_DEACTIVATION);
+  } else if (kind == BodyKind::Dynamic) {
+    body->setActivationState(DISABLE_DEACTIVATION);  // ice pushes it; Bullet must not put it to sleep
+  }
+  btRigidBody& ref = *body;
+  addRigidBody(body.get());
+  m_ownedShapes.push_back(std::move(shape));
+  m_ownedBodies.push_back(std::move(body));
+  if (iceMaterial) registerIceContact(ref, *iceMaterial);
+  return ref;
+}
+
+int IceWorld::registerIceContact(btRigidBody& body, const ice::Material& material) {
+  material.validate();
+  if (iceBodyIndex(body) >= 0) throw ParameterError("body is already registered for ice contact");
+  auto b = std::make_unique<IceBody>();
+  b->body = &body;
+  b->material = material;
+  std::vector<std::pair<const btCollisionShape*, btTransform>> leaves;
+  btTransform identity;
+  identity.setIdentity();
+  flattenShape(body.getCollisionShape(), identity, leaves);
+  for (auto& [shape, local] : leaves) {
+    if (!shape->isConvex() && shape->getShapeType() != STATIC_PLANE_PROXYTYPE)
+      throw ParameterError(std::string("ice contact: unsupported Bullet shape '") + shape->getName() +
+                           "': use convex shapes, compounds of them, or static planes");
+    b->leaves.push_back({shape, local});
+  }
+  m_iceBodies.push_back(std::move(b));
+  return int(m_iceBodies.size() - 1);
+}
+
+void IceWorld::markExternallyIntegrated(btRigidBody& body) {
+  if (!body.isKinematicObject())
+    throw ParameterError("an externally integrated body must be kinematic for Bullet (BodyKind::Kinematic)");
+  m_external.push_back(&body);
+}
+
+int IceWorld::iceBodyIndex(const btRigidBody& body) const {
+  for (std::size_t k = 0; k < m_iceBodies.size(); ++k)
+    if (m_iceBodies[k]->body == &body) return int(k);
+  return -1;
+}
+
+Wrench IceWorld::iceWrench(const btRigidBody& body) const {
+  const int k = iceBodyIndex(body);
+  return k >= 0 ? m_iceBodies[k]->wrench : Wrench{};
+}
+
+std::size_t IceWorld::iceContactCount(const btRigidBody& body) const {
+  const int k = iceBodyIndex(body);
+  return k >= 0 ? m_iceBodies[k]->contacts : 0;
+}
+
+StepParticipant& IceWorld::addParticipant(std::unique_ptr<StepParticipant> participant) {
+  if (!participant) throw ParameterError("addParticipant: null participant");
+  m_participants.push_back(std::move(participant));
+  return *m_participants.back();
+}
+
+void IceWorld::contactOneBody(IceBody& b, double dt) {
+  auto& store = m_particles.store();
+  const btTransform& bodyPose = b.body->getWorldTransform();
+  const Eigen::Vector3d com = toEigen(bodyPose.getOrigin());
+  const Eigen::Vector3d bodyV = toEigen(b.body->getLinearVelocity());
+  const Eigen::Vector3d bodyW = toEigen(b.body->getAngularVelocity());
+  const double reach = m_particles.maxRadius() + 0.5 * m_particles.neighbors().skin();
+  if (b.pair.size() != m_particles.materialCount()) {
+    b.pair.resize(m_particles.materialCount());
+    for (std::size_t m = 0; m < b.pair.size(); ++m) {
+      const ice::Material& pm = m_particles.material(std::uint16_t(m));
+      b.pair[m] = ice::combineMaterials(pm, b.material, m_particles.config().restitutionModel,
+                                        0.5 * (pm.restitution + b.material.restitution),
+                                        0.5 * (pm.friction + b.material.friction));
+    }
+  }
+  b.wrench = Wrench{};
+  b.contacts = 0;
+  b.nextKeys.clear();
+  b.nextSprings.clear();
+  for (std::size_t leafIndex = 0; leafIndex < b.leaves.size(); ++leafIndex) {
+    const IceBody::Leaf& leaf = b.leaves[leafIndex];
+    const btTransform pose = bodyPose * leaf.local;
+    btVector3 aabbMin, aabbMax;
+    leaf.shape->getAabb(pose, aabbMin, aabbMax);
+    const Eigen::Vector3d pad = Eigen::Vector3d::Constant(reach);
+    b.candidates.clear();
+    m_particles.neighbors().forEachParticleNear(toEigen(aabbMin) - pad, toEigen(aabbMax) + pad,
+                                                [&](std::uint32_t i) { b.candidates.push_back(i); });
+    std::sort(b.candidates.begin(), b.candidates.end());
+    const long nc = long(b.candidates.size());
+    b.touching.resize(nc);
+    b.force.resize(nc);
+    b.arm.resize(nc);
+    b.spring.resize(nc);
+    const std::uint64_t leafKey = std::uint64_t(leafIndex) << 32;
+#pragma omp parallel for schedule(dynamic, 64)
+    for (long c = 0; c < nc; ++c) {
+      const std::uint32_t i = b.candidates[c];
+      const SphereContact sc = sphereVsShape(store.position[i], store.radius[i], *leaf.shape, pose);
+      b.touching[c] = sc.touching;
+      if (!sc.touching) continue;
+      const std::uint64_t key = leafKey | i;
+      const auto it = std::lower_bound(b.keys.begin(), b.keys.end(), key);
+      Eigen::Vector3d spring = (it != b.keys.end() && *it == key) ? b.springs[it - b.keys.begin()]
+                                                                  : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d arm = -(store.radius[i] - 0.5 * sc.overlap) * sc.normal;  // centre -> contact
+      const Eigen::Vector3d point = store.position[i] + arm;
+      const Eigen::Vector3d vRel =
+          (store.velocity[i] + store.angularVelocity[i].cross(arm)) - (bodyV + bodyW.cross(point - com));
+      const ice::ContactOutput out =
+          ice::hertzMindlinContact(b.pair[store.material[i]], store.radius[i], store.mass[i], sc.overlap,
+                                   sc.normal, vRel, spring, dt);
+      b.force[c] = out.force;
+      b.arm[c] = arm;
+      b.spring[c] = spring;
+    }
+    // apply in candidate (particle index) order: deterministic sums
+    for (long c = 0; c < nc; ++c) {
+      if (!b.touching[c]) continue;
+      const std::uint32_t i = b.candidates[c];
+      store.force[i] += b.force[c];
+      store.torque[i] += b.arm[c].cross(b.force[c]);
+      const Eigen::Vector3d point = store.position[i] + b.arm[c];
+      b.wrench.force -= b.force[c];
+      b.wrench.torqueAboutCom += (point - com).cross(-b.force[c]);
+      b.nextKeys.push_back(leafKey | i);
+      b.nextSprings.push_back(b.spring[c]);
+      ++b.contacts;
+    }
+  }
+  b.keys.swap(b.nextKeys);
+  b.springs.swap(b.nextSprings);
+}
+
+void IceWorld::computeBodyContacts(double dt) {
+  if (m_particles.store().size() == 0) return;
+  for (auto& b : m_iceBodies) contactOneBody(*b, dt);
+}
+
+void IceWorld::step() {
+  using clock = std::chrono::steady_clock;
+  const double dt = m_config.timeStep;
+  auto mark = clock::now();
+  auto lap = [&](int phase) {
+    const auto now = clock::now();
+    m_timings.seconds[phase] += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
+  // phases 1-2: participants read kinematics
+  for (auto& p : m_participants) p->beginStep(*this, dt);
+  lap(PhaseTimings::Participants);
+  // phases 3-6: neighbours, bonds, ice–ice contact, gravity and water (overwrites particle forces)
+  m_particles.computeForces(dt);
+  lap(PhaseTimings::Particles);
+  // phase 5: ice against Bullet bodies
+  computeBodyContacts(dt);
+  lap(PhaseTimings::Bodies);
+  // phase 7: hull loads
+  for (auto& p : m_participants) p->computeLoads(*this, dt);
+  lap(PhaseTimings::Participants);
+  // phase 8: integrate particles, participants, then Bullet's own bodies
+  m_particles.integrate(dt);
+  for (auto& p : m_participants) p->integrate(*this, dt);
+  lap(PhaseTimings::Integrate);
+  for (int k = 0; k < m_nonStaticRigidBodies.size(); ++k) {
+    btRigidBody* body = m_nonStaticRigidBodies[k];
+    if (body->isKinematicObject()) {
+      if (std::find(m_external.begin(), m_external.end(), body) == m_external.end()) body->saveKinematicState(dt);
+      continue;
+    }
+    // the world applies and clears external forces in every internal step (DESIGN.md section 1)
+    body->clearForces();
+    body->applyGravity();
+    const int index = iceBodyIndex(*body);
+    if (index >= 0) {
+      body->applyCentralForce(toBullet(m_iceBodies[index]->wrench.force));
+      body->applyTorque(toBullet(m_iceBodies[index]->wrench.torqueAboutCom));
+    }
+  }
+  btDiscreteDynamicsWorld::internalSingleStepSimulation(dt);
+  synchronizeMotionStates();
+  clearForces();
+  lap(PhaseTimings::Bullet);
+  m_time += dt;
+  ++m_stepCount;
+  // phase 9: commit
+  m_particles.commit(m_time);
+  for (auto& p : m_participants) p->commit(*this, dt);
+  lap(PhaseTimings::Commit);
+  if (m_config.finiteCheckInterval > 0 && m_stepCount % std::uint64_t(m_config.finiteCheckInterval) == 0)
+    m_particles.checkFinite(m_time);
+}
+
+int IceWorld::stepSimulation(btScalar timeStep, int, btScalar) {
+  m_stepRemainder += timeStep;
+  int steps = 0;
+  while (m_stepRemainder >= m_config.timeStep * (1.0 - 1e-9)) {
+    step();
+    m_stepRemainder -= m_config.timeStep;
+    ++steps;
+  }
+  return steps;
+}
+
+}  // namespace icebond::btx

@@ -1,0 +1,109 @@
+#include "bullet_ext/shape_contact.h"
+
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btConvexShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "bullet_ext/bullet_eigen.h"
+
+namespace icebond::btx {
+namespace {
+
+SphereContact fromSignedDistance(double signedDistance, double radius, const Eigen::Vector3d& normal,
+                                 const Eigen::Vector3d& surfacePoint) {
+  SphereContact c;
+  c.overlap = radius - signedDistance;
+  c.touching = c.overlap > 0.0;
+  c.normal = normal;
+  c.point = surfacePoint;
+  return c;
+}
+
+SphereContact vsBox(const Eigen::Vector3d& centre, double radius, const btBoxShape& box, const btTransform& tr) {
+  const Eigen::Isometry3d t = toEigen(tr);
+  const Eigen::Vector3d local = t.inverse() * centre;
+  const Eigen::Vector3d h = toEigen(box.getHalfExtentsWithMargin());
+  const Eigen::Vector3d clamped = local.cwiseMax(-h).cwiseMin(h);
+  const Eigen::Vector3d d = local - clamped;
+  const double dist = d.norm();
+  if (dist > 0.0) return fromSignedDistance(dist, radius, t.linear() * (d / dist), t * clamped);
+  // centre inside: leave through the nearest face
+  int axis = 0;
+  double best = 1e300;
+  double sign = 1.0;
+  for (int a = 0; a < 3; ++a) {
+    const double toPlus = h[a] - local[a], toMinus = h[a] + local[a];
+    if (toPlus < best) { best = toPlus; axis = a; sign = 1.0; }
+    if (toMinus < best) { best = toMinus; axis = a; sign = -1.0; }
+  }
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  n[axis] = sign;
+  Eigen::Vector3d surface = local;
+  surface[axis] = sign * h[axis];
+  return fromSignedDistance(-best, radius, t.linear() * n, t * surface);
+}
+
+SphereContact vsPlane(const Eigen::Vector3d& centre, double radius, const btStaticPlaneShape& plane,
+                      const btTransform& tr) {
+  const Eigen::Isometry3d t = toEigen(tr);
+  const Eigen::Vector3d local = t.inverse() * centre;
+  const Eigen::Vector3d n = toEigen(plane.getPlaneNormal()).normalized();
+  const double dist = n.dot(local) - plane.getPlaneConstant();
+  return fromSignedDistance(dist, radius, t.linear() * n, t * Eigen::Vector3d(local - dist * n));
+}
+
+SphereContact vsConvex(const Eigen::Vector3d& centre, double radius, const btConvexShape& convex,
+                       const btTransform& tr) {
+  // the sphere is a point with margin = radius: GJK gives the distance between the centre and the
+  // convex surface (margin included), EPA the penetration when the centre is inside
+  btSphereShape sphere(radius);
+  btVoronoiSimplexSolver simplex;
+  btGjkEpaPenetrationDepthSolver epa;
+  btGjkPairDetector gjk(&sphere, &convex, &simplex, &epa);
+  btGjkPairDetector::ClosestPointInput input;
+  input.m_transformA.setIdentity();
+  input.m_transformA.setOrigin(toBullet(centre));
+  input.m_transformB = tr;
+  btPointCollector out;
+  gjk.getClosestPoints(input, out, nullptr, false);
+  SphereContact c;
+  if (!out.m_hasResult) return c;
+  // out: distance between the sphere surface and the shape surface; normal on B towards A
+  const Eigen::Vector3d n = toEigen(out.m_normalOnBInWorld).normalized();
+  return fromSignedDistance(double(out.m_distance) + radius, radius, n, toEigen(out.m_pointInWorld));
+}
+
+}  // namespace
+
+SphereContact sphereVsShape(const Eigen::Vector3d& centre, double radius, const btCollisionShape& shape,
+                            const btTransform& shapeToWorld) {
+  switch (shape.getShapeType()) {
+    case SPHERE_SHAPE_PROXYTYPE: {
+      const auto& s = static_cast<const btSphereShape&>(shape);
+      const Eigen::Vector3d c = toEigen(shapeToWorld.getOrigin());
+      const Eigen::Vector3d d = centre - c;
+      const double dist = d.norm();
+      const Eigen::Vector3d n = dist > 0 ? Eigen::Vector3d(d / dist) : Eigen::Vector3d::UnitZ();
+      return fromSignedDistance(dist - s.getRadius(), radius, n, c + s.getRadius() * n);
+    }
+    case BOX_SHAPE_PROXYTYPE:
+      return vsBox(centre, radius, static_cast<const btBoxShape&>(shape), shapeToWorld);
+    case STATIC_PLANE_PROXYTYPE:
+      return vsPlane(centre, radius, static_cast<const btStaticPlaneShape&>(shape), shapeToWorld);
+    default:
+      if (shape.isConvex()) return vsConvex(centre, radius, static_cast<const btConvexShape&>(shape), shapeToWorld);
+      throw std::invalid_argument(std::string("ice contact: unsupported Bullet shape '") + shape.getName() +
+                                  "' (use convex shapes, compounds of them, or static planes)");
+  }
+}
+
+}  // namespace icebond::btx

@@ -1,0 +1,26 @@
+#pragma once
+// Sphere-vs-Bullet-shape distance queries for ice–body contact (step phase 5).
+// Analytic for spheres, boxes and static planes; GJK/EPA (Bullet's own) for every other convex shape.
+#include <Eigen/Core>
+#include <LinearMath/btTransform.h>
+
+class btCollisionShape;
+class btConvexShape;
+
+namespace icebond::btx {
+
+// Contact of a sphere with a convex (or plane) shape.
+struct SphereContact {
+  bool touching = false;
+  double overlap = 0.0;                               // R - distance(centre, surface) [m], > 0 in contact
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();   // unit, from the shape towards the sphere centre
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();    // contact point on the shape surface [m], world
+};
+
+// Distance query between a sphere (centre, radius) and one non-compound shape at a world transform.
+// Supports btSphereShape, btBoxShape, btStaticPlaneShape analytically and any btConvexShape through
+// GJK (separated) / EPA (penetrating). The convex shape's collision margin is part of its surface.
+SphereContact sphereVsShape(const Eigen::Vector3d& centre, double radius, const btCollisionShape& shape,
+                            const btTransform& shapeToWorld);
+
+}  // namespace icebond::btx

@@ -1,0 +1,40 @@
+#pragma once
+// Contact materials of ice particles and of the bodies they touch.
+#include <string>
+
+namespace icebond::ice {
+
+// Elastic and frictional properties of one material (ice, steel, seabed...).
+struct Material {
+  std::string name = "ice";
+  double youngsModulus = 4.0e9;  // [Pa]
+  double poissonRatio = 0.3;     // [-]
+  double density = 900.0;        // [kg/m^3] (particles only; bodies carry their own mass)
+  double restitution = 0.1;      // [-] normal coefficient of restitution with a like material
+  double friction = 0.3;         // [-] Coulomb coefficient with a like material
+
+  // Throws std::invalid_argument naming the field, its value and the allowed range.
+  void validate() const;
+};
+
+// The default ice of DESIGN.md section 4 and the default structure (steel) material.
+Material defaultIce();
+Material defaultSteel();
+
+// How the damping ratio beta is derived from the restitution coefficient e.
+enum class RestitutionModel {
+  // beta chosen so that the Hertz contact with sqrt(Sn m*) damping really rebounds with e
+  // (solved once on the non-dimensional contact ODE; see docs/contact.md). Default.
+  ExactHertz,
+  // beta = ln e / sqrt(ln^2 e + pi^2), the closed form of the seed paper and LIGGGHTS; it is exact
+  // only for a linear spring: for e = 0.1 the Hertz contact rebounds with e = 0.25.
+  LinearSpringClosedForm,
+};
+
+// Damping ratio beta (< 0 for e < 1) for a restitution coefficient e in (0, 1].
+double dampingRatioFromRestitution(double e, RestitutionModel model);
+
+// Restitution of the Hertz contact with damping ratio beta (integrates the non-dimensional ODE).
+double hertzRestitutionFromDampingRatio(double beta);
+
+}  // namespace icebond::ice

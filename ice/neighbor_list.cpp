@@ -1,0 +1,199 @@
+#include "ice/neighbor_list.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "ice/validation.h"
+
+namespace icebond::ice {
+
+void PeriodicBox::validate() const {
+  if (periodicX) requirePositive("periodic box length x", lengthX());
+  if (periodicY) requirePositive("periodic box length y", lengthY());
+}
+
+void NeighborList::setSkin(double skin) {
+  requireNonNegative("neighbour skin", skin);
+  m_skin = skin;
+}
+
+bool NeighborList::needsRebuild(const std::vector<Eigen::Vector3d>& position, const PeriodicBox& box,
+                                const PairExclusions& exclusions) const {
+  if (m_positionAtBuild.size() != position.size() || exclusions.version() != m_exclusionVersion) return true;
+  const double limit2 = 0.25 * m_skin * m_skin;
+  const long n = static_cast<long>(position.size());
+  int moved = 0;
+#pragma omp parallel for reduction(| : moved) schedule(static)
+  for (long i = 0; i < n; ++i) {
+    if (box.minimumImage(position[i] - m_positionAtBuild[i]).squaredNorm() > limit2) moved |= 1;
+  }
+  return moved != 0;
+}
+
+template <class Visit>
+void NeighborList::visitCandidates(std::uint32_t i, const std::vector<Eigen::Vector3d>& position,
+                                   const std::vector<double>& radius, const PeriodicBox& box,
+                                   const PairExclusions& exclusions, Visit&& visit) const {
+  const std::uint32_t c = m_cellOf[i];
+  const int cx = int(c % std::uint32_t(m_cells[0]));
+  const int cy = int((c / std::uint32_t(m_cells[0])) % std::uint32_t(m_cells[1]));
+  const int cz = int(c / (std::uint32_t(m_cells[0]) * std::uint32_t(m_cells[1])));
+  const bool checkExclusions = exclusions.particleCount() > i && !exclusions.partners(i).empty();
+  for (int dz = -1; dz <= 1; ++dz) {
+    int z = cz + dz;
+    if (z < 0 || z >= m_cells[2]) continue;
+    for (int dy = -1; dy <= 1; ++dy) {
+      int y = cy + dy;
+      if (y < 0 || y >= m_cells[1]) {
+        if (!m_wrap[1]) continue;
+        y = (y + m_cells[1]) % m_cells[1];
+      }
+      for (int dx = -1; dx <= 1; ++dx) {
+        int x = cx + dx;
+        if (x < 0 || x >= m_cells[0]) {
+          if (!m_wrap[0]) continue;
+          x = (x + m_cells[0]) % m_cells[0];
+        }
+        const std::size_t cell = cellIndex(x, y, z);
+        for (std::uint32_t k = m_cellStart[cell]; k < m_cellStart[cell + 1]; ++k) {
+          const std::uint32_t j = m_cellParticle[k];
+          if (j <= i) continue;
+          const double reach = radius[i] + radius[j] + m_skin;
+          if (box.minimumImage(position[i] - position[j]).squaredNorm() >= reach * reach) continue;
+          if (checkExclusions && exclusions.contains(i, j)) continue;
+          visit(j);
+        }
+      }
+    }
+  }
+}
+
+void NeighborList::build(const std::vector<Eigen::Vector3d>& position, const std::vector<double>& radius,
+                         const PeriodicBox& box, const PairExclusions& exclusions) {
+  const std::size_t n = position.size();
+  ++m_buildCount;
+  m_prevRowStart.swap(m_rowStart);
+  m_prevPartner.swap(m_partner);
+  m_positionAtBuild = position;
+  m_exclusionVersion = exclusions.version();
+  if (n == 0) {
+    m_rowStart.assign(1, 0);
+    m_partner.clear(); m_colStart.assign(1, 0); m_colPair.clear(); m_pairFirst.clear(); m_previousPair.clear();
+    m_cellStart.clear();
+    return;
+  }
+
+  // grid extents: the particles' bounding box, or the periodic box along periodic axes
+  double maxRadius = 0.0;
+  Eigen::Vector3d lo = position[0], hi = position[0];
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!position[i].allFinite())
+      throw std::runtime_error("neighbour list: particle " + std::to_string(i) + " has a non-finite position");
+    lo = lo.cwiseMin(position[i]);
+    hi = hi.cwiseMax(position[i]);
+    maxRadius = std::max(maxRadius, radius[i]);
+  }
+  const double minCell = 2.0 * maxRadius + m_skin;
+  m_wrap[0] = box.periodicX;
+  m_wrap[1] = box.periodicY;
+  m_wrap[2] = false;
+  if (box.periodicX) { lo.x() = box.lower.x(); hi.x() = box.upper.x(); }
+  if (box.periodicY) { lo.y() = box.lower.y(); hi.y() = box.upper.y(); }
+  double cell = minCell;
+  // keep the dense grid at most ~4 cells per particle (flat sheets spread over kilometres)
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    double cells = 1.0;
+    for (int d = 0; d < 3; ++d) cells *= std::floor((hi[d] - lo[d]) / cell) + 1.0;
+    if (cells <= 4.0 * double(n) + 64.0) break;
+    cell *= 1.25;
+  }
+  for (int d = 0; d < 3; ++d) {
+    const double extent = hi[d] - lo[d];
+    if (m_wrap[d]) {
+      m_cells[d] = int(std::floor(extent / cell));
+      if (m_cells[d] < 3)
+        throw ParameterError("periodic box is too small along " + std::string(d == 0 ? "x" : "y") +
+                             ": it must be at least 3 neighbour cells (3 x " + std::to_string(minCell) + " m) long");
+      m_cellSize[d] = extent / m_cells[d];
+    } else {
+      m_cells[d] = int(std::floor(extent / cell)) + 1;
+      m_cellSize[d] = cell;
+    }
+    m_origin[d] = lo[d];
+  }
+  const std::size_t cellCount = std::size_t(m_cells[0]) * m_cells[1] * m_cells[2];
+
+  // counting sort of particles into cells
+  m_cellOf.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Vector3d p = position[i];
+    box.wrap(p);
+    int c[3];
+    for (int d = 0; d < 3; ++d) {
+      long k = long(std::floor((p[d] - m_origin[d]) / m_cellSize[d]));
+      if (m_wrap[d]) k = ((k % m_cells[d]) + m_cells[d]) % m_cells[d];
+      c[d] = clampCell(k, d);
+    }
+    m_cellOf[i] = std::uint32_t(cellIndex(c[0], c[1], c[2]));
+  }
+  m_cellStart.assign(cellCount + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++m_cellStart[m_cellOf[i] + 1];
+  std::partial_sum(m_cellStart.begin(), m_cellStart.end(), m_cellStart.begin());
+  m_cellParticle.resize(n);
+  {
+    std::vector<std::uint32_t> fill(m_cellStart.begin(), m_cellStart.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) m_cellParticle[fill[m_cellOf[i]]++] = std::uint32_t(i);
+  }
+
+  // pass 1: count pairs per row; pass 2: fill rows (each row sorted) -- deterministic in parallel
+  m_rowStart.assign(n + 1, 0);
+  const long ln = long(n);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (long i = 0; i < ln; ++i) {
+    std::uint32_t count = 0;
+    visitCandidates(std::uint32_t(i), position, radius, box, exclusions, [&](std::uint32_t) { ++count; });
+    m_rowStart[i + 1] = count;
+  }
+  std::partial_sum(m_rowStart.begin(), m_rowStart.end(), m_rowStart.begin());
+  m_partner.resize(m_rowStart[n]);
+  m_pairFirst.resize(m_rowStart[n]);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (long i = 0; i < ln; ++i) {
+    std::uint32_t k = m_rowStart[i];
+    visitCandidates(std::uint32_t(i), position, radius, box, exclusions, [&](std::uint32_t j) {
+      m_pairFirst[k] = std::uint32_t(i);
+      m_partner[k++] = j;
+    });
+    std::sort(m_partner.begin() + m_rowStart[i], m_partner.begin() + m_rowStart[i + 1]);
+  }
+
+  // transposed index (pairs in which p is the second particle), in ascending pair order
+  m_colStart.assign(n + 1, 0);
+  for (std::uint32_t j : m_partner) ++m_colStart[j + 1];
+  std::partial_sum(m_colStart.begin(), m_colStart.end(), m_colStart.begin());
+  m_colPair.resize(m_partner.size());
+  {
+    std::vector<std::uint32_t> fill(m_colStart.begin(), m_colStart.end() - 1);
+    for (std::uint32_t k = 0; k < m_partner.size(); ++k) m_colPair[fill[m_partner[k]]++] = k;
+  }
+
+  // map each new pair to its index in the previous list (both rows sorted: merge)
+  m_previousPair.assign(m_partner.size(), -1);
+  if (m_prevRowStart.size() == n + 1) {
+#pragma omp parallel for schedule(dynamic, 256)
+    for (long i = 0; i < ln; ++i) {
+      std::uint32_t a = m_rowStart[i], b = m_prevRowStart[i];
+      const std::uint32_t aEnd = m_rowStart[i + 1], bEnd = m_prevRowStart[i + 1];
+      while (a < aEnd && b < bEnd) {
+        if (m_partner[a] == m_prevPartner[b]) m_previousPair[a++] = b++;
+        else if (m_partner[a] < m_prevPartner[b]) ++a;
+        else ++b;
+      }
+    }
+  }
+}
+
+}  // namespace icebond::ice

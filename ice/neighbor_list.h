@@ -1,0 +1,94 @@
+#pragma once
+// O(N) neighbour search: a cell list (counting sort of particles into cells of size 2 Rmax + skin)
+// builds a Verlet pair list that is reused until some particle has moved more than skin/2.
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "ice/pair_exclusions.h"
+#include "ice/periodic_box.h"
+
+namespace icebond::ice {
+
+class NeighborList {
+ public:
+  // Verlet skin [m]: pairs closer than Ri + Rj + skin are listed.
+  void setSkin(double skin);
+  double skin() const { return m_skin; }
+
+  // True when a particle moved more than skin/2 since the last build, or the particle count or
+  // the exclusion set changed.
+  bool needsRebuild(const std::vector<Eigen::Vector3d>& position, const PeriodicBox& box,
+                    const PairExclusions& exclusions) const;
+
+  // Rebuilds the cell grid and the pair list. After it, previousPairIndex()[k] is the index that
+  // pair k had in the previous list, or -1 if it is new (for carrying contact history over).
+  void build(const std::vector<Eigen::Vector3d>& position, const std::vector<double>& radius,
+             const PeriodicBox& box, const PairExclusions& exclusions);
+
+  // Pair list, CSR by the lower index i: pairs rowStart[i] .. rowStart[i+1]-1 are (i, partner[k]),
+  // partner sorted ascending and > i.
+  const std::vector<std::uint32_t>& rowStart() const { return m_rowStart; }
+  const std::vector<std::uint32_t>& partner() const { return m_partner; }
+  std::size_t pairCount() const { return m_partner.size(); }
+  // Transposed: for particle p, colPair[colStart[p] .. colStart[p+1]-1] are the pairs (i, p), i < p.
+  const std::vector<std::uint32_t>& colStart() const { return m_colStart; }
+  const std::vector<std::uint32_t>& colPair() const { return m_colPair; }
+  const std::vector<std::int64_t>& previousPairIndex() const { return m_previousPair; }
+  // First particle (row) of each pair.
+  const std::vector<std::uint32_t>& pairFirst() const { return m_pairFirst; }
+
+  std::uint64_t buildCount() const { return m_buildCount; }
+
+  // Calls f(index) for every particle whose centre was, at the last build, in a cell touching the
+  // axis-aligned box [lo, hi] (callers pad the box by their reach plus skin/2). Not periodic.
+  template <class F>
+  void forEachParticleNear(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, F&& f) const {
+    if (m_cellStart.empty()) return;
+    int a[3], b[3];
+    for (int d = 0; d < 3; ++d) {
+      a[d] = clampCellReal(std::floor((lo[d] - m_origin[d]) / m_cellSize[d]), d);
+      b[d] = clampCellReal(std::floor((hi[d] - m_origin[d]) / m_cellSize[d]), d);
+      if (hi[d] < m_origin[d] - m_cellSize[d] || lo[d] > m_origin[d] + (m_cells[d] + 1) * m_cellSize[d]) return;
+    }
+    for (int z = a[2]; z <= b[2]; ++z)
+      for (int y = a[1]; y <= b[1]; ++y)
+        for (int x = a[0]; x <= b[0]; ++x) {
+          const std::size_t c = cellIndex(x, y, z);
+          for (std::uint32_t k = m_cellStart[c]; k < m_cellStart[c + 1]; ++k) f(m_cellParticle[k]);
+        }
+  }
+
+ private:
+  int clampCellReal(double c, int d) const {
+    return c < 0.0 ? 0 : (c >= double(m_cells[d]) ? m_cells[d] - 1 : int(c));
+  }
+  int clampCell(long c, int d) const { return c < 0 ? 0 : (c >= m_cells[d] ? m_cells[d] - 1 : int(c)); }
+  std::size_t cellIndex(int x, int y, int z) const {
+    return std::size_t(x) + std::size_t(m_cells[0]) * (std::size_t(y) + std::size_t(m_cells[1]) * std::size_t(z));
+  }
+  template <class Visit>
+  void visitCandidates(std::uint32_t i, const std::vector<Eigen::Vector3d>& position,
+                       const std::vector<double>& radius, const PeriodicBox& box,
+                       const PairExclusions& exclusions, Visit&& visit) const;
+
+  double m_skin = 0.0;
+  // cell grid
+  Eigen::Vector3d m_origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d m_cellSize = Eigen::Vector3d::Ones();
+  int m_cells[3] = {0, 0, 0};
+  bool m_wrap[3] = {false, false, false};
+  std::vector<std::uint32_t> m_cellStart;     // (cells + 1)
+  std::vector<std::uint32_t> m_cellParticle;  // particles sorted by cell
+  std::vector<std::uint32_t> m_cellOf;        // cell of each particle at build
+  // pair list
+  std::vector<std::uint32_t> m_rowStart, m_partner, m_colStart, m_colPair, m_pairFirst;
+  std::vector<std::uint32_t> m_prevRowStart, m_prevPartner;
+  std::vector<std::int64_t> m_previousPair;
+  std::vector<Eigen::Vector3d> m_positionAtBuild;
+  std::uint64_t m_exclusionVersion = ~0ull;
+  std::uint64_t m_buildCount = 0;
+};
+
+}  // namespace icebond::ice

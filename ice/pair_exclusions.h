@@ -1,0 +1,47 @@
+#pragma once
+// Pairs that must not get a contact force (bonded pairs). A broken bond removes its pair here,
+// and the pair is then found by the next neighbour-list build and handed to Hertz–Mindlin.
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace icebond::ice {
+
+class PairExclusions {
+ public:
+  void resize(std::size_t particleCount) { m_partners.resize(particleCount); }
+  std::size_t particleCount() const { return m_partners.size(); }
+
+  void add(std::uint32_t i, std::uint32_t j) {
+    insertSorted(m_partners[i], j);
+    insertSorted(m_partners[j], i);
+    ++m_version;
+  }
+  void remove(std::uint32_t i, std::uint32_t j) {
+    eraseSorted(m_partners[i], j);
+    eraseSorted(m_partners[j], i);
+    ++m_version;
+  }
+  bool contains(std::uint32_t i, std::uint32_t j) const {
+    const auto& p = m_partners[i];
+    return std::binary_search(p.begin(), p.end(), j);
+  }
+  const std::vector<std::uint32_t>& partners(std::uint32_t i) const { return m_partners[i]; }
+  // Changes whenever the set changes (the neighbour list rebuilds when it differs).
+  std::uint64_t version() const { return m_version; }
+  void clear() { m_partners.clear(); ++m_version; }
+
+ private:
+  static void insertSorted(std::vector<std::uint32_t>& v, std::uint32_t x) {
+    auto it = std::lower_bound(v.begin(), v.end(), x);
+    if (it == v.end() || *it != x) v.insert(it, x);
+  }
+  static void eraseSorted(std::vector<std::uint32_t>& v, std::uint32_t x) {
+    auto it = std::lower_bound(v.begin(), v.end(), x);
+    if (it != v.end() && *it == x) v.erase(it);
+  }
+  std::vector<std::vector<std::uint32_t>> m_partners;  // sorted partner indices per particle
+  std::uint64_t m_version = 0;
+};
+
+}  // namespace icebond::ice

@@ -1,0 +1,111 @@
+#pragma once
+// The ice particle system: particles, materials, neighbour list, contact history, and the
+// per-step force and integration loops for ice–ice contact, gravity and water (DESIGN.md section 3,
+// phases 3, 5 (ice–ice), 6 and 8). Bodies and bonds add their forces between computeForces()
+// and integrate(). Eigen only; no Bullet here.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "ice/hertz_mindlin.h"
+#include "ice/material.h"
+#include "ice/neighbor_list.h"
+#include "ice/pair_exclusions.h"
+#include "ice/particle_interaction.h"
+#include "ice/particle_store.h"
+#include "ice/periodic_box.h"
+#include "ice/water.h"
+
+namespace icebond::ice {
+
+struct ParticleSystemConfig {
+  Eigen::Vector3d gravity{0.0, 0.0, -9.80665};  // [m/s^2]
+  WaterConfig water;
+  PeriodicBox periodic;
+  double skin = -1.0;  // Verlet skin [m]; < 0 picks 0.1 * the mean particle radius
+  RestitutionModel restitutionModel = RestitutionModel::ExactHertz;
+
+  void validate() const;
+};
+
+// Advice on the time step from the particle set (Rayleigh wave step and Hertz contact step).
+struct TimeStepAdvice {
+  double rayleighStep = 0.0;        // pi R sqrt(rho/G) / (0.1631 nu + 0.8766), smallest particle [s]
+  double contactDuration = 0.0;     // Hertz contact duration at the reference speed [s]
+  double referenceSpeed = 0.0;      // [m/s]
+  double recommendedStep = 0.0;     // min(0.2 rayleighStep, contactDuration / 20) [s]
+};
+
+class ParticleSystem {
+ public:
+  explicit ParticleSystem(ParticleSystemConfig config = {});
+
+  ParticleStore& store() { return m_store; }
+  const ParticleStore& store() const { return m_store; }
+  PairExclusions& exclusions() { return m_exclusions; }
+  const ParticleSystemConfig& config() const { return m_config; }
+  ParticleSystemConfig& mutableConfig() { return m_config; }
+
+  // Materials: index 0 exists (default ice) until replaced.
+  std::uint16_t addMaterial(const Material& m);
+  void setMaterial(std::uint16_t index, const Material& m);
+  const Material& material(std::uint16_t index) const { return m_materials.at(index); }
+  std::size_t materialCount() const { return m_materials.size(); }
+  const HertzPairMaterial& pairMaterial(std::uint16_t a, std::uint16_t b) const {
+    return m_pairMaterials[std::size_t(a) * m_materials.size() + b];
+  }
+
+  std::size_t addParticle(const Eigen::Vector3d& centre, double radius, std::uint16_t materialIndex = 0);
+
+  // Phase 3, 5 (ice–ice) and 6: rebuilds neighbours when needed, then fills force/torque with
+  // contact, gravity and water loads. Overwrites force/torque (this is the step's zeroing).
+  void computeForces(double dt);
+  // Extra particle–particle models (bonds); called in the order added.
+  void addInteraction(std::shared_ptr<ParticleInteraction> interaction);
+  // Phase 9: lets every interaction carry out what the step flagged.
+  void commit(double time);
+  // Forces a neighbour-list rebuild at the next computeForces().
+  void requestNeighborRebuild() { m_forceRebuild = true; }
+
+  // Phase 8: symplectic Euler on translation and rotation; wraps periodic positions.
+  void integrate(double dt);
+
+  // Diagnostics.
+  double kineticEnergy() const;               // translational + rotational [J]
+  double contactElasticEnergy() const;        // Hertz normal + tangential spring energy [J]
+  double gravitationalPotentialEnergy() const;  // -m g.x [J]
+  std::size_t activeContactCount() const { return m_activeContacts; }
+  const NeighborList& neighbors() const { return m_neighbors; }
+  double maxRadius() const;
+  TimeStepAdvice timeStepAdvice(double referenceSpeed) const;
+  // FNV-1a hash of positions, velocities and angular velocities (bitwise).
+  std::uint64_t stateHash() const;
+  // Throws std::runtime_error naming the first particle with a non-finite state.
+  void checkFinite(double time) const;
+
+  // Particle count per thread loop below which OpenMP is not used.
+ private:
+  void prepare();  // pair-material table, skin, exclusions sizing
+  void rebuildNeighbors();
+
+  ParticleSystemConfig m_config;
+  ParticleStore m_store;
+  std::vector<Material> m_materials;
+  std::vector<HertzPairMaterial> m_pairMaterials;  // (materials x materials)
+  bool m_prepared = false;
+  PairExclusions m_exclusions;
+  NeighborList m_neighbors;
+  // per pair (neighbour-list order)
+  std::vector<Eigen::Vector3d> m_pairSpring;   // tangential spring [m]
+  std::vector<Eigen::Vector3d> m_pairForce;    // force on the first particle [N]
+  std::vector<Eigen::Vector3d> m_pairTorqueI;  // torque on the first particle [N m]
+  std::vector<Eigen::Vector3d> m_pairTorqueJ;  // torque on the second particle [N m]
+  std::vector<double> m_pairOverlap;           // > 0 in contact [m]
+  std::vector<Eigen::Vector3d> m_springScratch;
+  std::size_t m_activeContacts = 0;
+  bool m_forceRebuild = false;
+  std::vector<std::shared_ptr<ParticleInteraction>> m_interactions;
+};
+
+}  // namespace icebond::ice

@@ -1,0 +1,141 @@
+#include "scenes/granular_bed_scene.h"
+
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <optional>
+
+#include "scenes/output.h"
+#include "scenes/scene_common.h"
+
+namespace icebond::scenes {
+
+GranularBed buildGranularBed(const GranularBedSetup& s) {
+  requireRange("particles", double(s.particles), 3 * 4 * 4, true, 5e7, true);
+  requirePositive("diameter", s.diameter);
+  requireRange("layers", s.layers, 1, true, 100, true);
+  GranularBed bed;
+  const double d = s.diameter, r = 0.5 * d;
+  const double perLayer = double(s.particles) / s.layers;
+  // square-ish layer, even row count so the periodic hcp stacking closes
+  bed.perRow = int(std::lround(std::sqrt(perLayer)));
+  bed.rows = int(std::lround(perLayer / bed.perRow));
+  if (bed.rows % 2) ++bed.rows;
+  bed.layers = s.layers;
+  const double rowSpacing = d * std::sqrt(3.0) / 2.0;
+  const double layerSpacing = d * std::sqrt(2.0 / 3.0);
+  bed.boxX = bed.perRow * d;
+  bed.boxY = bed.rows * rowSpacing;
+
+  btx::IceWorldConfig wc;
+  wc.timeStep = s.timeStep;
+  wc.particles.gravity = {0, 0, -s.gravity};
+  wc.particles.restitutionModel = s.restitutionModel;
+  wc.particles.periodic.periodicX = wc.particles.periodic.periodicY = true;
+  wc.particles.periodic.lower = {0, 0};
+  wc.particles.periodic.upper = {bed.boxX, bed.boxY};
+  wc.particles.skin = 0.1 * r;
+  bed.world = std::make_unique<btx::IceWorld>(wc);
+  auto& ps = bed.world->particles();
+  ps.setMaterial(0, s.material);
+  ps.store().reserve(std::size_t(bed.perRow) * bed.rows * bed.layers);
+  for (int layer = 0; layer < bed.layers; ++layer) {
+    // ABA: B layers shifted by (D/2, D sqrt(3)/6) into the hollows of A
+    const bool b = layer % 2 == 1;
+    const double shiftX = b ? 0.5 * d : 0.0;
+    const double shiftY = b ? d * std::sqrt(3.0) / 6.0 : 0.0;
+    for (int row = 0; row < bed.rows; ++row)
+      for (int k = 0; k < bed.perRow; ++k) {
+        const double x = (k + 0.25 + (row % 2 ? 0.5 : 0.0)) * d + shiftX;
+        const double y = (row + 0.25) * rowSpacing + shiftY;
+        Eigen::Vector3d c(x, y, r + layer * layerSpacing);
+        wc.particles.periodic.wrap(c);
+        ps.addParticle(c, r);
+      }
+  }
+  btTransform pose;
+  pose.setIdentity();
+  bed.world->createBody(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btx::BodyKind::Static, 0, pose,
+                        &s.material);
+  return bed;
+}
+
+namespace {
+
+void declareBed(Parameters& p) {
+  p.integer("particles", 30000, "sphere count (rounded to 3 x per-row x rows)", 48, 50'000'000);
+  p.positive("diameter", 0.76, "m", "sphere diameter");
+  p.positive("dt", 5e-5, "s", "time step");
+  p.positive("duration", 0.5, "s", "simulated time");
+  p.positive("output-interval", 0.01, "s", "time-series sample interval");
+  p.integer("layers", 3, "close-packed layers", 1, 100);
+  declareMaterial(p, "ice", ice::defaultIce());
+  declareRestitutionModel(p);
+}
+
+int runBedScene(const RunContext& ctx) {
+  const Parameters& p = ctx.params;
+  GranularBedSetup s;
+  s.particles = p.getInteger("particles");
+  s.diameter = p.getReal("diameter");
+  s.timeStep = p.getReal("dt");
+  s.layers = int(p.getInteger("layers"));
+  s.material = readMaterial(p, "ice", "ice");
+  s.restitutionModel = readRestitutionModel(p);
+  GranularBed bed = buildGranularBed(s);
+  btx::IceWorld& world = *bed.world;
+  if (ctx.log)
+    *ctx.log << "granular-bed: " << world.particles().store().size() << " spheres (" << bed.perRow << " x "
+             << bed.rows << " x " << bed.layers << "), periodic box " << bed.boxX << " x " << bed.boxY << " m\n";
+  adviseTimeStep(world, 1.0, ctx);
+  CsvWriter csv(ctx.outDir / "timeseries.csv",
+                {"time_s", "kinetic_energy_J", "contact_energy_J", "potential_energy_J", "mean_z_m", "contacts"});
+  std::optional<VtkSeriesWriter> vtk;
+  if (ctx.vtkEvery > 0) vtk.emplace(ctx.outDir);
+  long samples = 0;
+  runSampled(world, p.getReal("duration"), p.getReal("output-interval"), ctx, "granular-bed", [&](btx::IceWorld& w) {
+    const auto& ps = w.particles();
+    double meanZ = 0;
+    for (const auto& x : ps.store().position) meanZ += x.z();
+    meanZ /= double(ps.store().size());
+    csv.row({w.time(), ps.kineticEnergy(), ps.contactElasticEnergy(), ps.gravitationalPotentialEnergy(), meanZ,
+             double(ps.activeContactCount())});
+    if (vtk && samples % ctx.vtkEvery == 0) vtk->write(w.time(), ps.store());
+    ++samples;
+  });
+  return 0;
+}
+
+int runBedBench(const BenchArgs& a) {
+  std::ostream& log = a.log ? *a.log : std::cout;
+  GranularBedSetup s;
+  s.particles = a.particles;
+  GranularBed bed = buildGranularBed(s);
+  btx::IceWorld& world = *bed.world;
+  const std::size_t n = world.particles().store().size();
+  log << "granular-bed: " << n << " spheres (" << bed.perRow << " x " << bed.rows << " x " << bed.layers
+      << "), dt = " << s.timeStep << " s, " << a.steps << " steps\n";
+  world.step();  // first step builds the neighbour list; not timed
+  const auto start = std::chrono::steady_clock::now();
+  for (long k = 0; k < a.steps; ++k) world.step();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  world.particles().checkFinite(world.time());
+  const auto& t = world.timings();
+  log << "wall " << seconds << " s; phases:";
+  for (int ph = 0; ph < btx::PhaseTimings::Count; ++ph)
+    log << " " << btx::PhaseTimings::name(ph) << "=" << std::setprecision(3) << t.seconds[ph] << "s";
+  log << "\nneighbour builds " << world.particles().neighbors().buildCount() << ", contacts "
+      << world.particles().activeContactCount() << "\n";
+  log << std::setprecision(6) << "particle_steps_per_s=" << double(n) * double(a.steps) / seconds << "\n";
+  return 0;
+}
+
+const SceneRegistrar kBedScene(SceneDefinition{"granular-bed", "3 hcp layers of ice spheres on a plane, periodic in x, y",
+                                               declareBed, runBedScene});
+const SceneRegistrar kBedBench(BenchDefinition{"granular-bed", "the LIGGGHTS comparison case", runBedBench});
+
+}  // namespace
+}  // namespace icebond::scenes

@@ -1,0 +1,142 @@
+#include "scenes/impact_scene.h"
+
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "bullet_ext/bullet_eigen.h"
+#include "bullet_ext/ice_world.h"
+#include "scenes/output.h"
+#include "scenes/scene_common.h"
+
+namespace icebond::scenes {
+
+ImpactResult runImpact(const ImpactSetup& s, const std::string& csvPath) {
+  requirePositive("radius", s.radius);
+  requirePositive("speed", s.approachSpeed);
+  requirePositive("dt", s.timeStep);
+  btx::IceWorldConfig wc;
+  wc.timeStep = s.timeStep;
+  wc.particles.gravity = Eigen::Vector3d(0, 0, -s.gravity);
+  wc.particles.restitutionModel = s.restitutionModel;
+  wc.particles.skin = 0.05 * s.radius;
+  btx::IceWorld world(wc);
+  auto& ps = world.particles();
+  ps.setMaterial(0, s.sphere);
+  const double gap = 0.01 * s.radius;
+  ImpactResult r;
+  const double m = s.sphere.density * 4.0 / 3.0 * M_PI * std::pow(s.radius, 3);
+  if (s.sphereOnPlane) {
+    btTransform pose;
+    pose.setIdentity();
+    world.createBody(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btx::BodyKind::Static, 0, pose,
+                     &s.plane);
+    ps.addParticle({0, 0, s.radius + gap}, s.radius);
+    ps.store().velocity[0] = {s.tangentialSpeed, 0, -s.approachSpeed};
+    r.effectiveMass = m;
+    r.effectiveRadius = s.radius;
+    r.effectiveYoung = ice::combineMaterials(s.sphere, s.plane, s.restitutionModel, s.sphere.restitution,
+                                             s.sphere.friction).effectiveYoung;
+  } else {
+    ps.addParticle({-(s.radius + gap), 0, 0}, s.radius);
+    ps.addParticle({s.radius + gap, 0, 0}, s.radius);
+    ps.store().velocity[0] = {0.5 * s.approachSpeed, 0.5 * s.tangentialSpeed, 0};
+    ps.store().velocity[1] = {-0.5 * s.approachSpeed, -0.5 * s.tangentialSpeed, 0};
+    r.effectiveMass = 0.5 * m;
+    r.effectiveRadius = 0.5 * s.radius;
+    r.effectiveYoung = s.sphere.youngsModulus / (2.0 * (1.0 - s.sphere.poissonRatio * s.sphere.poissonRatio));
+  }
+  r.hertzContactDuration = ice::hertzContactDuration(r.effectiveMass, r.effectiveRadius, r.effectiveYoung,
+                                                     s.approachSpeed);
+  std::optional<CsvWriter> csv;
+  if (!csvPath.empty())
+    csv.emplace(csvPath, std::vector<std::string>{"time_s", "overlap_m", "normal_velocity_m_per_s",
+                                                  "normal_force_N", "tangential_velocity_m_per_s"});
+  auto measure = [&](double& overlap, double& vn, double& vt) {
+    const auto& st = ps.store();
+    if (s.sphereOnPlane) {
+      overlap = s.radius - st.position[0].z();
+      vn = -st.velocity[0].z();
+      vt = st.velocity[0].x() + st.angularVelocity[0].y() * s.radius;
+    } else {
+      overlap = 2 * s.radius - (st.position[1] - st.position[0]).norm();
+      vn = st.velocity[0].x() - st.velocity[1].x();
+      vt = st.velocity[0].y() - st.velocity[1].y();
+    }
+  };
+  double prevOverlap = 0, vn = 0, vt = 0, t0 = -1, t1 = -1;
+  measure(prevOverlap, vn, vt);
+  const double limit = 20.0 * r.hertzContactDuration + 4 * gap / s.approachSpeed;
+  while (world.time() < limit) {
+    const double tPrev = world.time();
+    world.step();
+    double overlap = 0;
+    measure(overlap, vn, vt);
+    const double fn = std::abs(s.sphereOnPlane ? ps.store().force[0].z() + m * s.gravity : ps.store().force[0].x());
+    r.maxOverlap = std::max(r.maxOverlap, overlap);
+    r.maxNormalForce = std::max(r.maxNormalForce, fn);
+    if (csv) csv->row({world.time(), overlap, vn, fn, vt});
+    // crossing times by linear interpolation between steps
+    if (prevOverlap <= 0 && overlap > 0 && t0 < 0)
+      t0 = tPrev + (world.time() - tPrev) * (-prevOverlap) / (overlap - prevOverlap);
+    if (prevOverlap > 0 && overlap <= 0 && t0 >= 0) {
+      t1 = tPrev + (world.time() - tPrev) * prevOverlap / (prevOverlap - overlap);
+      break;
+    }
+    prevOverlap = overlap;
+  }
+  if (t0 < 0 || t1 < 0) throw std::runtime_error("impact: the spheres did not separate within the time limit");
+  r.contactDuration = t1 - t0;
+  r.restitution = -vn / s.approachSpeed;
+  return r;
+}
+
+namespace {
+
+void declareImpact(Parameters& p) {
+  p.text("mode", "sphere-sphere", "two equal spheres head-on, or one sphere on a plane",
+         {"sphere-sphere", "sphere-plane"});
+  p.positive("radius", 0.38, "m", "sphere radius");
+  p.positive("speed", 1.0, "m/s", "relative approach speed");
+  p.real("tangential-speed", 0.0, "m/s", "relative tangential speed (oblique impact)");
+  p.positive("dt", 1e-5, "s", "time step");
+  p.real("gravity", 0.0, "m/s^2", "gravitational acceleration (0: pure impact)", 0.0, 100.0);
+  declareMaterial(p, "ice", ice::defaultIce());
+  declareMaterial(p, "plane", ice::defaultIce());
+  declareRestitutionModel(p);
+}
+
+int runImpactScene(const RunContext& ctx) {
+  const Parameters& p = ctx.params;
+  ImpactSetup s;
+  s.sphereOnPlane = p.getText("mode") == "sphere-plane";
+  s.radius = p.getReal("radius");
+  s.approachSpeed = p.getReal("speed");
+  s.tangentialSpeed = p.getReal("tangential-speed");
+  s.timeStep = p.getReal("dt");
+  s.gravity = p.getReal("gravity");
+  s.sphere = readMaterial(p, "ice", "ice");
+  s.plane = readMaterial(p, "plane", "plane");
+  s.restitutionModel = readRestitutionModel(p);
+  const ImpactResult r = runImpact(s, (ctx.outDir / "timeseries.csv").string());
+  SummaryWriter sum(ctx.outDir / "summary.ini", "IceBond impact scene results");
+  sum.add("contact_duration_s", r.contactDuration, "measured (overlap > 0)");
+  sum.add("hertz_contact_duration_s", r.hertzContactDuration, "Hertz theory 2.868 (m*^2/(R* Y*^2 v0))^(1/5)");
+  sum.add("restitution_measured", r.restitution);
+  sum.add("restitution_input", s.sphere.restitution);
+  sum.add("max_overlap_m", r.maxOverlap);
+  sum.add("max_normal_force_N", r.maxNormalForce);
+  if (ctx.log)
+    *ctx.log << "impact (" << p.getText("mode") << "): contact " << r.contactDuration << " s (Hertz "
+             << r.hertzContactDuration << " s), restitution " << r.restitution << " (input " << s.sphere.restitution
+             << ")\nwrote " << (ctx.outDir / "timeseries.csv").string() << ", summary.ini, scene.ini\n";
+  return 0;
+}
+
+const SceneRegistrar kImpact(SceneDefinition{"impact", "two ice spheres head-on, or a sphere on a plane (Hertz check)",
+                                             declareImpact, runImpactScene});
+
+}  // namespace
+}  // namespace icebond::scenes

@@ -1,0 +1,93 @@
+#include "scenes/scene_common.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace icebond::scenes {
+
+void declareMaterial(Parameters& p, const std::string& prefix, const ice::Material& d) {
+  p.positive(prefix + "-youngs-modulus", d.youngsModulus, "Pa", d.name + " Young's modulus");
+  p.real(prefix + "-poisson-ratio", d.poissonRatio, "-", d.name + " Poisson ratio", -1.0, 0.5, false, false);
+  p.positive(prefix + "-density", d.density, "kg/m^3", d.name + " density");
+  p.real(prefix + "-restitution", d.restitution, "-", d.name + " coefficient of restitution", 0.0, 1.0, false, true);
+  p.real(prefix + "-friction", d.friction, "-", d.name + " Coulomb friction coefficient", 0.0, 10.0);
+}
+
+ice::Material readMaterial(const Parameters& p, const std::string& prefix, const std::string& name) {
+  ice::Material m;
+  m.name = name;
+  m.youngsModulus = p.getReal(prefix + "-youngs-modulus");
+  m.poissonRatio = p.getReal(prefix + "-poisson-ratio");
+  m.density = p.getReal(prefix + "-density");
+  m.restitution = p.getReal(prefix + "-restitution");
+  m.friction = p.getReal(prefix + "-friction");
+  m.validate();
+  return m;
+}
+
+void declareRestitutionModel(Parameters& p) {
+  p.text("restitution-model", "exact-hertz",
+         "how damping follows from restitution: exact-hertz (rebounds with e) or linear-spring (seed/LIGGGHTS closed form)",
+         {"exact-hertz", "linear-spring"});
+}
+
+ice::RestitutionModel readRestitutionModel(const Parameters& p) {
+  return p.getText("restitution-model") == "linear-spring" ? ice::RestitutionModel::LinearSpringClosedForm
+                                                           : ice::RestitutionModel::ExactHertz;
+}
+
+Progress::Progress(std::ostream* out, std::string label, double endTime, bool quiet)
+    : m_out(out), m_label(std::move(label)), m_endTime(endTime), m_quiet(quiet),
+      m_start(std::chrono::steady_clock::now()), m_last(m_start) {}
+
+void Progress::update(double time, const std::string& extra) {
+  if (m_quiet || !m_out) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (std::chrono::duration<double>(now - m_last).count() < 5.0) return;
+  m_last = now;
+  const double elapsed = std::chrono::duration<double>(now - m_start).count();
+  const double fraction = m_endTime > 0 ? time / m_endTime : 1.0;
+  const double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+  *m_out << "[" << m_label << "] t = " << std::fixed << std::setprecision(3) << time << " / " << m_endTime << " s ("
+         << std::setprecision(1) << 100.0 * fraction << " %), elapsed " << elapsed << " s, eta " << eta << " s"
+         << (extra.empty() ? "" : ", " + extra) << std::defaultfloat << "\n";
+  m_out->flush();
+}
+
+void Progress::finish(double time) {
+  if (m_quiet || !m_out) return;
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+  *m_out << "[" << m_label << "] done: t = " << time << " s in " << elapsed << " s wall\n";
+}
+
+void runSampled(btx::IceWorld& world, double endTime, double sampleInterval, const RunContext& ctx,
+                const std::string& label, const std::function<void(btx::IceWorld&)>& sample) {
+  const double dt = world.config().timeStep;
+  const long totalSteps = std::lround(endTime / dt);
+  const long stepsPerSample = std::max(1L, std::lround(sampleInterval / dt));
+  Progress progress(ctx.log, label, endTime, ctx.quiet);
+  sample(world);
+  for (long s = 1; s <= totalSteps; ++s) {
+    world.step();
+    if (s % stepsPerSample == 0 || s == totalSteps) {
+      world.particles().checkFinite(world.time());
+      sample(world);
+      progress.update(world.time());
+    }
+  }
+  progress.finish(world.time());
+}
+
+void adviseTimeStep(const btx::IceWorld& world, double referenceSpeed, const RunContext& ctx) {
+  const ice::TimeStepAdvice a = world.particles().timeStepAdvice(referenceSpeed);
+  if (!ctx.log || a.recommendedStep <= 0) return;
+  const double dt = world.config().timeStep;
+  if (dt > a.recommendedStep) {
+    *ctx.log << "warning: dt = " << dt << " s exceeds the advised step " << a.recommendedStep
+             << " s (Rayleigh step " << a.rayleighStep << " s x 0.2, Hertz contact " << a.contactDuration
+             << " s at " << referenceSpeed << " m/s / 20); results may be inaccurate or unstable\n";
+  }
+}
+
+}  // namespace icebond::scenes

@@ -1,0 +1,46 @@
+#pragma once
+// Pieces shared by scenes: material parameters, progress reporting, the sampled time loop.
+#include <chrono>
+#include <functional>
+#include <ostream>
+#include <string>
+
+#include "bullet_ext/ice_world.h"
+#include "ice/material.h"
+#include "scenes/parameters.h"
+#include "scenes/scene_registry.h"
+
+namespace icebond::scenes {
+
+// Declares prefix-youngs-modulus, -poisson-ratio, -density, -restitution, -friction with the
+// material's values as defaults ("ice-youngs-modulus" ...).
+void declareMaterial(Parameters& p, const std::string& prefix, const ice::Material& defaults);
+ice::Material readMaterial(const Parameters& p, const std::string& prefix, const std::string& name);
+// "exact-hertz" | "linear-spring" (the seed paper's closed-form beta)
+void declareRestitutionModel(Parameters& p);
+ice::RestitutionModel readRestitutionModel(const Parameters& p);
+
+// Prints a progress line at most every few seconds of wall time.
+class Progress {
+ public:
+  Progress(std::ostream* out, std::string label, double endTime, bool quiet);
+  void update(double time, const std::string& extra = "");
+  void finish(double time);
+
+ private:
+  std::ostream* m_out;
+  std::string m_label;
+  double m_endTime;
+  bool m_quiet;
+  std::chrono::steady_clock::time_point m_start, m_last;
+};
+
+// Steps the world to endTime, calling sample(world) at t = 0 and every sampleInterval (and at the
+// end). A non-finite state stops the loop with std::runtime_error after the last good sample.
+void runSampled(btx::IceWorld& world, double endTime, double sampleInterval, const RunContext& ctx,
+                const std::string& label, const std::function<void(btx::IceWorld&)>& sample);
+
+// Warns on ctx.log when dt exceeds the particle time-step advice.
+void adviseTimeStep(const btx::IceWorld& world, double referenceSpeed, const RunContext& ctx);
+
+}  // namespace icebond::scenes

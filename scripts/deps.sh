@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Install the Debian packages IceBond needs to build, test and plot (only those missing).
+set -euo pipefail
+packages=(g++ cmake make pkg-config libbullet-dev libeigen3-dev libboost-program-options-dev
+          libgtest-dev libgmock-dev libbenchmark-dev libomp-dev python3-numpy python3-matplotlib)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "[deps] installing: ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
