@@ -53,7 +53,7 @@ endfunction()
 
 icebond_add_library(icebond_ice ice Eigen3::Eigen)
 icebond_add_library(icebond_hydro hydro Eigen3::Eigen)
-icebond_add_library(icebond_mooring mooring Eigen3::Eigen)
+icebond_add_library(icebond_mooring mooring Eigen3::Eigen icebond_hydro)
 icebond_add_library(icebond_btx bullet_ext icebond_ice icebond_hydro icebond_mooring PkgConfig::BULLET)
 
 # Scenes register themselves from static objects, so they are an OBJECT library linked whole.

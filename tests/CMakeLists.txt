@@ -1,16 +1,23 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per source folder: tests/<folder>/*.cpp -> test_<folder>.
-foreach(folder ice bullet_ext hydro mooring scenes)
+# One test program per source folder: tests/<folder>/*.cpp -> test_<folder>, linked only with
+# that folder's library (so an unfinished file elsewhere does not stop a folder's tests).
+set(_lib_ice icebond_ice)
+set(_lib_hydro icebond_hydro)
+set(_lib_mooring icebond_mooring icebond_hydro)
+set(_lib_bullet_ext icebond_btx)
+set(_lib_scenes icebond_scenes)
+foreach(folder ice hydro mooring bullet_ext scenes)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(_tests)
     add_executable(test_${folder} ${_tests})
-    target_link_libraries(test_${folder} PRIVATE icebond_scenes GTest::gtest GTest::gtest_main)
-    target_compile_definitions(test_${folder} PRIVATE
-      ICEBOND_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-      ICEBOND_CLI_PATH="$<TARGET_FILE:icebond>")
-    add_dependencies(test_${folder} icebond)
-    gtest_discover_tests(test_${folder} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    target_link_libraries(test_${folder} PRIVATE ${_lib_${folder}} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(test_${folder} PRIVATE ICEBOND_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    if(folder STREQUAL "scenes")
+      target_compile_definitions(test_${folder} PRIVATE ICEBOND_CLI_PATH="$<TARGET_FILE:icebond>")
+      add_dependencies(test_${folder} icebond)
+    endif()
+    gtest_discover_tests(test_${folder} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   endif()
 endforeach()

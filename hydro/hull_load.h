@@ -1,0 +1,40 @@
+#pragma once
+// The coupling contract between a floating hull and whatever loads it (hydrostatics, radiation
+// memory, Morison drag, mooring lines, a constant force): hull kinematics in, a 6-DOF wrench out.
+// Units SI; DOF order surge, sway, heave, roll, pitch, yaw (DESIGN.md section 5); moments about
+// the hull reference point (0,0,0 at rest), in world axes.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+namespace icebond::hydro {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+// Kinematics of the hull reference point at one instant.
+struct HullState {
+  double time = 0.0;                                      // [s]
+  Vector6d position = Vector6d::Zero();                   // [m m m rad rad rad] surge..yaw
+  Vector6d velocity = Vector6d::Zero();                   // [m/s, rad/s] (angular part in world axes)
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // hull frame -> world, origin at the reference point
+};
+
+class HullLoad {
+ public:
+  virtual ~HullLoad() = default;
+  virtual std::string name() const = 0;
+  // Phase 7: the load at the start-of-step state [N, N m about the reference point, world axes].
+  virtual Vector6d wrench(const HullState& state) = 0;
+  // After the hull has been integrated over dt from `start` to `end`: advance own state
+  // (line dynamics, velocity history). Default: stateless.
+  virtual void advance(const HullState& start, const HullState& end, double dt) {
+    (void)start; (void)end; (void)dt;
+  }
+  // Extra time-series columns (names with units) and their current values, same length.
+  virtual std::vector<std::string> columns() const { return {}; }
+  virtual std::vector<double> values() const { return {}; }
+};
+
+}  // namespace icebond::hydro
