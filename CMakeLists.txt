@@ -54,13 +54,13 @@ endfunction()
 icebond_add_library(icebond_ice ice Eigen3::Eigen)
 icebond_add_library(icebond_hydro hydro Eigen3::Eigen)
 icebond_add_library(icebond_mooring mooring Eigen3::Eigen icebond_hydro)
-icebond_add_library(icebond_btx bullet_ext icebond_ice icebond_hydro icebond_mooring PkgConfig::BULLET)
+icebond_add_library(icebond_btx bullet_ext icebond_ice icebond_hydro PkgConfig::BULLET)
 
 # Scenes register themselves from static objects, so they are an OBJECT library linked whole.
 file(GLOB ICEBOND_SCENE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.cpp)
 list(FILTER ICEBOND_SCENE_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(icebond_scenes OBJECT ${ICEBOND_SCENE_SOURCES})
-target_link_libraries(icebond_scenes PUBLIC icebond_btx Boost::program_options)
+target_link_libraries(icebond_scenes PUBLIC icebond_btx icebond_mooring Boost::program_options)
 
 add_executable(icebond scenes/main.cpp)
 target_link_libraries(icebond PRIVATE icebond_scenes)

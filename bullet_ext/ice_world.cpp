@@ -187,7 +187,7 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
     b.arm.resize(nc);
     b.spring.resize(nc);
     const std::uint64_t leafKey = std::uint64_t(leafIndex) << 32;
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(dynamic, 64) if (nc > 256)
     for (long c = 0; c < nc; ++c) {
       const std::uint32_t i = b.candidates[c];
       const SphereContact sc = sphereVsShape(store.position[i], store.radius[i], *leaf.shape, pose);

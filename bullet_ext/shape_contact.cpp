@@ -1,6 +1,8 @@
 #include "bullet_ext/shape_contact.h"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btConeShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
 #include <BulletCollision/CollisionShapes/btConvexShape.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
@@ -9,11 +11,13 @@
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "bullet_ext/bullet_eigen.h"
+#include "bullet_ext/cone_frustum_shape.h"
 
 namespace icebond::btx {
 namespace {
@@ -61,6 +65,55 @@ SphereContact vsPlane(const Eigen::Vector3d& centre, double radius, const btStat
   return fromSignedDistance(dist, radius, t.linear() * n, t * Eigen::Vector3d(local - dist * n));
 }
 
+// Solid of revolution about local axis `up` whose half-section in (rho, z) is the convex polygon
+// (0, zb) (rb, zb) (rt, zt) (0, zt): cylinders, cones and cone frustums. Exact distance.
+SphereContact vsRevolved(const Eigen::Vector3d& centre, double radius, const btTransform& tr, int up, double zb,
+                         double rb, double zt, double rt) {
+  const Eigen::Isometry3d t = toEigen(tr);
+  const Eigen::Vector3d local = t.inverse() * centre;
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+  axis[up] = 1.0;
+  const double z = local[up];
+  Eigen::Vector3d radial = local - z * axis;
+  const double rho = radial.norm();
+  Eigen::Vector3d eRho = Eigen::Vector3d::Zero();
+  if (rho > 0.0) eRho = radial / rho;
+  else eRho[(up + 1) % 3] = 1.0;
+  const Eigen::Vector2d p(rho, z);
+  const Eigen::Vector2d v[4] = {{0.0, zb}, {rb, zb}, {rt, zt}, {0.0, zt}};
+  // nearest point on the three surface edges (the axis edge is inside the solid)
+  double best = 1e300;
+  Eigen::Vector2d q = v[0], outward(0, -1);
+  bool inside = true;
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector2d a = v[k], b = v[(k + 1) % 4], e = b - a;
+    if (e.x() * (p.y() - a.y()) - e.y() * (p.x() - a.x()) < 0.0) inside = false;  // CCW polygon
+    if (k == 3) break;
+    const double len2 = e.squaredNorm();
+    if (len2 == 0.0) continue;
+    const double s = std::clamp((p - a).dot(e) / len2, 0.0, 1.0);
+    const Eigen::Vector2d c = a + s * e;
+    const double d = (p - c).norm();
+    if (d < best) {
+      best = d;
+      q = c;
+      outward = Eigen::Vector2d(e.y(), -e.x()).normalized();
+    }
+  }
+  Eigen::Vector2d n2;
+  double signedDistance;
+  if (!inside && best > 0.0) {
+    n2 = (p - q) / best;
+    signedDistance = best;
+  } else {
+    n2 = best > 0.0 ? Eigen::Vector2d((q - p) / best) : outward;
+    signedDistance = -best;
+  }
+  const Eigen::Vector3d n3 = n2.x() * eRho + n2.y() * axis;
+  const Eigen::Vector3d q3 = q.x() * eRho + q.y() * axis;
+  return fromSignedDistance(signedDistance, radius, t.linear() * n3, t * q3);
+}
+
 SphereContact vsConvex(const Eigen::Vector3d& centre, double radius, const btConvexShape& convex,
                        const btTransform& tr) {
   // the sphere is a point with margin = radius: GJK gives the distance between the centre and the
@@ -97,6 +150,23 @@ SphereContact sphereVsShape(const Eigen::Vector3d& centre, double radius, const 
     }
     case BOX_SHAPE_PROXYTYPE:
       return vsBox(centre, radius, static_cast<const btBoxShape&>(shape), shapeToWorld);
+    case CYLINDER_SHAPE_PROXYTYPE: {
+      const auto& c = static_cast<const btCylinderShape&>(shape);
+      const int up = c.getUpAxis();
+      const double h = c.getHalfExtentsWithMargin()[up];
+      return vsRevolved(centre, radius, shapeToWorld, up, -h, c.getRadius(), h, c.getRadius());
+    }
+    case CONE_SHAPE_PROXYTYPE: {
+      // the geometric cone (apex at +height/2); Bullet's collision margin is not added
+      const auto& c = static_cast<const btConeShape&>(shape);
+      const double h = 0.5 * c.getHeight();
+      return vsRevolved(centre, radius, shapeToWorld, c.getConeUpIndex(), -h, c.getRadius(), h, 0.0);
+    }
+    case CUSTOM_CONVEX_SHAPE_TYPE:
+      if (const auto* f = dynamic_cast<const ConeFrustumShape*>(&shape))
+        return vsRevolved(centre, radius, shapeToWorld, 2, -f->halfHeight(), f->bottomRadius(), f->halfHeight(),
+                          f->topRadius());
+      return vsConvex(centre, radius, static_cast<const btConvexShape&>(shape), shapeToWorld);
     case STATIC_PLANE_PROXYTYPE:
       return vsPlane(centre, radius, static_cast<const btStaticPlaneShape&>(shape), shapeToWorld);
     default:

@@ -18,8 +18,10 @@ struct SphereContact {
 };
 
 // Distance query between a sphere (centre, radius) and one non-compound shape at a world transform.
-// Supports btSphereShape, btBoxShape, btStaticPlaneShape analytically and any btConvexShape through
-// GJK (separated) / EPA (penetrating). The convex shape's collision margin is part of its surface.
+// Exact (analytic) for btSphereShape, btBoxShape, btStaticPlaneShape, btCylinderShape (X/Y/Z),
+// btConeShape (X/Y/Z, the geometric cone without Bullet's margin) and ConeFrustumShape; any other
+// btConvexShape goes through Bullet's GJK (separated) / EPA (penetrating), with its collision
+// margin part of its surface (accuracy ~1e-6 m in distance, ~1e-4 in the normal).
 SphereContact sphereVsShape(const Eigen::Vector3d& centre, double radius, const btCollisionShape& shape,
                             const btTransform& shapeToWorld);
 

@@ -26,7 +26,7 @@ bool NeighborList::needsRebuild(const std::vector<Eigen::Vector3d>& position, co
   const double limit2 = 0.25 * m_skin * m_skin;
   const long n = static_cast<long>(position.size());
   int moved = 0;
-#pragma omp parallel for reduction(| : moved) schedule(static)
+#pragma omp parallel for reduction(| : moved) schedule(static) if (n > 4096)
   for (long i = 0; i < n; ++i) {
     if (box.minimumImage(position[i] - m_positionAtBuild[i]).squaredNorm() > limit2) moved |= 1;
   }
@@ -151,7 +151,7 @@ void NeighborList::build(const std::vector<Eigen::Vector3d>& position, const std
   // pass 1: count pairs per row; pass 2: fill rows (each row sorted) -- deterministic in parallel
   m_rowStart.assign(n + 1, 0);
   const long ln = long(n);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (ln > 1024)
   for (long i = 0; i < ln; ++i) {
     std::uint32_t count = 0;
     visitCandidates(std::uint32_t(i), position, radius, box, exclusions, [&](std::uint32_t) { ++count; });
@@ -160,7 +160,7 @@ void NeighborList::build(const std::vector<Eigen::Vector3d>& position, const std
   std::partial_sum(m_rowStart.begin(), m_rowStart.end(), m_rowStart.begin());
   m_partner.resize(m_rowStart[n]);
   m_pairFirst.resize(m_rowStart[n]);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (ln > 1024)
   for (long i = 0; i < ln; ++i) {
     std::uint32_t k = m_rowStart[i];
     visitCandidates(std::uint32_t(i), position, radius, box, exclusions, [&](std::uint32_t j) {
@@ -183,7 +183,7 @@ void NeighborList::build(const std::vector<Eigen::Vector3d>& position, const std
   // map each new pair to its index in the previous list (both rows sorted: merge)
   m_previousPair.assign(m_partner.size(), -1);
   if (m_prevRowStart.size() == n + 1) {
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (ln > 1024)
     for (long i = 0; i < ln; ++i) {
       std::uint32_t a = m_rowStart[i], b = m_prevRowStart[i];
       const std::uint32_t aEnd = m_rowStart[i + 1], bEnd = m_prevRowStart[i + 1];

@@ -115,7 +115,7 @@ void ParticleSystem::computeForces(double dt) {
 
   // pass 1: every listed pair, force into pair arrays (no write conflicts)
   std::size_t active = 0;
-#pragma omp parallel for schedule(static) reduction(+ : active)
+#pragma omp parallel for schedule(static) reduction(+ : active) if (np > 2048)
   for (long k = 0; k < np; ++k) {
     const std::uint32_t i = first[k], j = second[k];
     const Eigen::Vector3d d = box.minimumImage(x[i] - x[j]);
@@ -155,7 +155,7 @@ void ParticleSystem::computeForces(double dt) {
   const Eigen::Vector3d g = m_config.gravity;
   const double gMagnitude = g.norm();
   const WaterConfig& water = m_config.water;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 1024)
   for (long i = 0; i < n; ++i) {
     Eigen::Vector3d f = m[i] * g;
     Eigen::Vector3d t = Eigen::Vector3d::Zero();
@@ -194,7 +194,7 @@ void ParticleSystem::integrate(double dt) {
   auto& w = m_store.angularVelocity;
   auto& q = m_store.orientation;
   const PeriodicBox& box = m_config.periodic;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 1024)
   for (long i = 0; i < n; ++i) {
     const std::uint8_t fl = m_store.flags[i];
     if (fl & kParticleFixed) continue;
@@ -220,6 +220,19 @@ double ParticleSystem::kineticEnergy() const {
   for (std::size_t i = 0; i < m_store.size(); ++i)
     e += 0.5 * m_store.mass[i] * m_store.velocity[i].squaredNorm() +
          0.5 / m_store.inverseInertia[i] * m_store.angularVelocity[i].squaredNorm();
+  return e;
+}
+
+double ParticleSystem::synchronizedKineticEnergy(double dt) const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < m_store.size(); ++i) {
+    if (m_store.flags[i] & kParticleFixed) continue;
+    const Eigen::Vector3d v = m_store.velocity[i] + 0.5 * dt * m_store.inverseMass[i] * m_store.force[i];
+    e += 0.5 * m_store.mass[i] * v.squaredNorm();
+    if (m_store.flags[i] & kParticleNoRotation) continue;
+    const Eigen::Vector3d w = m_store.angularVelocity[i] + 0.5 * dt * m_store.inverseInertia[i] * m_store.torque[i];
+    e += 0.5 / m_store.inverseInertia[i] * w.squaredNorm();
+  }
   return e;
 }
 

@@ -73,6 +73,10 @@ class ParticleSystem {
 
   // Diagnostics.
   double kineticEnergy() const;               // translational + rotational [J]
+  // Symplectic Euler is leapfrog with the stored velocities at half steps (t - dt/2 after
+  // integrate()). After computeForces() at time t, the kinetic energy at t is that of
+  // v + (dt/2) F/m (and likewise for spin): the energy diagnostic that matches the scheme [J].
+  double synchronizedKineticEnergy(double dt) const;
   double contactElasticEnergy() const;        // Hertz normal + tangential spring energy [J]
   double gravitationalPotentialEnergy() const;  // -m g.x [J]
   std::size_t activeContactCount() const { return m_activeContacts; }

@@ -1,0 +1,84 @@
+#include "ice/bond_store.h"
+
+#include <limits>
+#include <string>
+
+#include "ice/validation.h"
+
+namespace icebond::ice {
+
+void BondType::validate() const {
+  requireRange("bond youngs-modulus", youngsModulus, 0.0, false, 1e15, true);
+  requireRange("bond poisson-ratio", poissonRatio, -1.0, false, 0.5, false);
+  requireRange("bond radius-multiplier", radiusMultiplier, 0.0, false, 10.0, true);
+  requireRange("bond-strength", tensileStrength, 0.0, false, 1e12, true);
+  requireRange("bond-shear-strength", shearStrength, 0.0, false, 1e12, true);
+  requireRange("bond-damping", dampingRatio, 0.0, true, 10.0, true);
+}
+
+std::uint16_t BondStore::addType(const BondType& t) {
+  t.validate();
+  if (types.size() >= std::numeric_limits<std::uint16_t>::max())
+    throw ParameterError("bond types: at most 65535 types");
+  types.push_back(t);
+  return std::uint16_t(types.size() - 1);
+}
+
+std::size_t BondStore::add(std::uint32_t i, std::uint32_t j, double length, const Eigen::Vector3d& n,
+                           std::uint16_t t) {
+  if (i == j) throw ParameterError("bond: particle " + std::to_string(i) + " cannot be bonded to itself");
+  if (t >= types.size()) throw ParameterError("bond: type " + std::to_string(t) + " does not exist");
+  requirePositive("bond rest length", length);
+  if (i > j) std::swap(i, j);
+  first.push_back(i);
+  second.push_back(j);
+  type.push_back(t);
+  restLength.push_back(length);
+  normal.push_back(n.normalized());
+  normalForce.push_back(0.0);
+  shearForce.push_back(Eigen::Vector3d::Zero());
+  twistMoment.push_back(0.0);
+  bendMoment.push_back(Eigen::Vector3d::Zero());
+  status.push_back(BondStatus::Intact);
+  forceOnSecond.push_back(Eigen::Vector3d::Zero());
+  torqueOnFirst.push_back(Eigen::Vector3d::Zero());
+  torqueOnSecond.push_back(Eigen::Vector3d::Zero());
+  sigma.push_back(0.0);
+  tau.push_back(0.0);
+  failureMode.push_back(0);
+  return first.size() - 1;
+}
+
+BondState BondStore::state(std::size_t b) const {
+  BondState s;
+  s.restLength = restLength[b];
+  s.normal = normal[b];
+  s.normalForce = normalForce[b];
+  s.shearForce = shearForce[b];
+  s.twistMoment = twistMoment[b];
+  s.bendMoment = bendMoment[b];
+  return s;
+}
+
+void BondStore::setState(std::size_t b, const BondState& s) {
+  normal[b] = s.normal;
+  normalForce[b] = s.normalForce;
+  shearForce[b] = s.shearForce;
+  twistMoment[b] = s.twistMoment;
+  bendMoment[b] = s.bendMoment;
+}
+
+void BondStore::reserve(std::size_t n) {
+  first.reserve(n); second.reserve(n); type.reserve(n); restLength.reserve(n); normal.reserve(n);
+  normalForce.reserve(n); shearForce.reserve(n); twistMoment.reserve(n); bendMoment.reserve(n); status.reserve(n);
+  forceOnSecond.reserve(n); torqueOnFirst.reserve(n); torqueOnSecond.reserve(n); sigma.reserve(n); tau.reserve(n);
+  failureMode.reserve(n);
+}
+
+void BondStore::clear() {
+  first.clear(); second.clear(); type.clear(); restLength.clear(); normal.clear(); normalForce.clear();
+  shearForce.clear(); twistMoment.clear(); bendMoment.clear(); status.clear(); forceOnSecond.clear();
+  torqueOnFirst.clear(); torqueOnSecond.clear(); sigma.clear(); tau.clear(); failureMode.clear();
+}
+
+}  // namespace icebond::ice

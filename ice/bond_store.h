@@ -1,0 +1,65 @@
+#pragma once
+// Structure-of-arrays storage of parallel bonds (DESIGN.md section 4). Bonds are referred to by
+// index; particles by particle index. Constant per-type data (modulus, strengths, damping) lives in
+// a small table of BondType, so a bond row is its pair, its state and its last loads.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "ice/parallel_bond.h"
+
+namespace icebond::ice {
+
+// Material of a set of bonds; constant during a run.
+struct BondType {
+  double youngsModulus = 4.0e9;     // E of the bond material [Pa]
+  double poissonRatio = 0.3;        // nu (G = E / (2 (1 + nu))) [-]
+  double radiusMultiplier = 1.0;    // lambda, R = lambda min(Ri, Rj) [-]
+  double tensileStrength = 0.49e6;  // sigma_c [Pa]
+  double shearStrength = 0.49e6;    // tau_c [Pa]
+  double dampingRatio = 0.0;        // zeta of the viscous bond damping (0: none) [-]
+
+  // Throws ParameterError naming the field, its value and the allowed range.
+  void validate() const;
+};
+
+enum class BondStatus : std::uint8_t { Intact = 0, Flagged = 1, Broken = 2 };
+
+struct BondStore {
+  // --- pair and constant data (nb) ---
+  std::vector<std::uint32_t> first;   // particle i (i < j) [-]
+  std::vector<std::uint32_t> second;  // particle j [-]
+  std::vector<std::uint16_t> type;    // index into types [-]
+  std::vector<double> restLength;     // L0, centre distance at creation [m]
+
+  // --- state carried between steps (nb) ---
+  std::vector<Eigen::Vector3d> normal;      // unit i -> j at the last update [-]
+  std::vector<double> normalForce;          // Fn, compression positive [N]
+  std::vector<Eigen::Vector3d> shearForce;  // Fs on j [N]
+  std::vector<double> twistMoment;          // Mt on j about n [N m]
+  std::vector<Eigen::Vector3d> bendMoment;  // Mb on j [N m]
+  std::vector<BondStatus> status;           // intact, flagged this step, broken
+
+  // --- outputs of the last evaluation (nb) ---
+  std::vector<Eigen::Vector3d> forceOnSecond;  // force on j (i gets minus it) [N]
+  std::vector<Eigen::Vector3d> torqueOnFirst;  // about xi [N m]
+  std::vector<Eigen::Vector3d> torqueOnSecond;  // about xj [N m]
+  std::vector<double> sigma;                   // normal stress measure of the criterion [Pa]
+  std::vector<double> tau;                     // shear stress measure [Pa]
+  std::vector<std::uint8_t> failureMode;       // BondFailureMode of the last evaluation
+
+  // --- types ---
+  std::vector<BondType> types;
+
+  std::size_t size() const { return first.size(); }
+  std::uint16_t addType(const BondType& t);
+  // Appends an intact, unloaded bond; returns its index. Requires i != j and a valid type.
+  std::size_t add(std::uint32_t i, std::uint32_t j, double restLength, const Eigen::Vector3d& normal,
+                  std::uint16_t type);
+  BondState state(std::size_t b) const;
+  void setState(std::size_t b, const BondState& s);
+  void reserve(std::size_t n);
+  void clear();
+};
+
+}  // namespace icebond::ice

@@ -1,0 +1,226 @@
+#include "ice/bond_system.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "ice/particle_system.h"
+#include "ice/validation.h"
+
+namespace icebond::ice {
+
+BondSystem::BondSystem(BondSystemConfig config) : m_config(std::move(config)) {
+  m_criterion = m_config.criterion ? m_config.criterion : std::make_shared<BeamStressCriterion>(m_config.normalStress);
+  m_beam = dynamic_cast<const BeamStressCriterion*>(m_criterion.get());
+}
+
+std::size_t BondSystem::addBond(ParticleSystem& system, std::uint32_t i, std::uint32_t j, std::uint16_t type) {
+  const auto& store = system.store();
+  if (i >= store.size() || j >= store.size())
+    throw ParameterError("bond: particle index " + std::to_string(std::max(i, j)) + " is out of range [0, " +
+                         std::to_string(store.size()) + ")");
+  if (i > j) std::swap(i, j);
+  const Eigen::Vector3d d = system.config().periodic.minimumImage(store.position[j] - store.position[i]);
+  const double length = d.norm();
+  const std::size_t b = m_bonds.add(i, j, length, d / length, type);
+  if (system.exclusions().particleCount() < store.size()) system.exclusions().resize(store.size());
+  system.exclusions().add(i, j);
+  m_active.push_back(std::uint32_t(b));
+  m_indexDirty = true;
+  return b;
+}
+
+void BondSystem::rebuildIndex(std::size_t n) {
+  m_bondStart.assign(n + 1, 0);
+  for (std::uint32_t b : m_active) {
+    ++m_bondStart[m_bonds.first[b] + 1];
+    ++m_bondStart[m_bonds.second[b] + 1];
+  }
+  for (std::size_t p = 0; p < n; ++p) m_bondStart[p + 1] += m_bondStart[p];
+  m_bondOf.resize(m_bondStart[n]);
+  m_bondSide.resize(m_bondStart[n]);
+  // m_active is ascending, so each particle's list comes out ascending by bond index
+  m_fill.assign(m_bondStart.begin(), m_bondStart.end() - 1);
+  auto& fill = m_fill;
+  for (std::uint32_t b : m_active) {
+    const std::uint32_t i = m_bonds.first[b], j = m_bonds.second[b];
+    m_bondOf[fill[i]] = b;
+    m_bondSide[fill[i]++] = 0;
+    m_bondOf[fill[j]] = b;
+    m_bondSide[fill[j]++] = 1;
+  }
+  m_indexDirty = false;
+}
+
+void BondSystem::addForces(ParticleSystem& system, double dt) {
+  auto& st = system.store();
+  const std::size_t n = st.size();
+  if (m_indexDirty || m_bondStart.size() != n + 1) rebuildIndex(n);
+  const PeriodicBox& box = system.config().periodic;
+  BondStore& B = m_bonds;
+  const long na = long(m_active.size());
+  const bool breakable = m_config.breakable;
+  const BeamStressCriterion* beam = m_beam;
+  const BondFailureCriterion* criterion = m_criterion.get();
+
+  // pass 1: every intact bond, state and loads into the bond arrays
+  std::size_t flagged = 0;
+#pragma omp parallel for schedule(static) reduction(+ : flagged)
+  for (long a = 0; a < na; ++a) {
+    const std::uint32_t b = m_active[a];
+    const std::uint32_t i = B.first[b], j = B.second[b];
+    const BondType& t = B.types[B.type[b]];
+    BondKinematics k;
+    k.separation = box.minimumImage(st.position[j] - st.position[i]);
+    k.radiusI = st.radius[i];
+    k.radiusJ = st.radius[j];
+    k.velocityI = st.velocity[i];
+    k.velocityJ = st.velocity[j];
+    k.angularVelocityI = st.angularVelocity[i];
+    k.angularVelocityJ = st.angularVelocity[j];
+    const BondSection sec = bondSection(k.radiusI, k.radiusJ, t.radiusMultiplier);
+    const BondStiffness stiff = bondStiffness(sec, t.youngsModulus, t.poissonRatio, k.radiusI, k.radiusJ);
+    const BondUpdate u = advanceParallelBond(B.state(b), k, stiff, dt);
+    B.setState(b, u.state);
+    BondDamping damp;
+    if (t.dampingRatio > 0.0) {
+      const double mi = st.mass[i], mj = st.mass[j];
+      const double ii = 1.0 / st.inverseInertia[i], ij = 1.0 / st.inverseInertia[j];
+      damp = bondDamping(stiff, t.dampingRatio, mi * mj / (mi + mj), ii * ij / (ii + ij));
+    }
+    const BondLoads loads = parallelBondLoads(u, damp);
+    B.forceOnSecond[b] = loads.forceOnJ;
+    B.torqueOnFirst[b] = loads.torqueOnI;
+    B.torqueOnSecond[b] = loads.torqueOnJ;
+    const BondLoadMeasure m{u.state.normalForce,     u.state.shearForce.norm(), std::abs(u.state.twistMoment),
+                            u.state.bendMoment.norm(), sec,                       t.tensileStrength,
+                            t.shearStrength};
+    const BondAssessment as = beam ? beam->assess(m) : criterion->assess(m);
+    B.sigma[b] = as.sigma;
+    B.tau[b] = as.tau;
+    B.failureMode[b] = std::uint8_t(as.mode);
+    if (breakable && as.mode != BondFailureMode::None) {
+      B.status[b] = BondStatus::Flagged;
+      ++flagged;
+    }
+  }
+  m_flagged = flagged;
+  m_updates += std::uint64_t(na);
+
+  // pass 2: gather per particle in bond-index order
+  const long np = long(n);
+#pragma omp parallel for schedule(static)
+  for (long p = 0; p < np; ++p) {
+    const std::uint32_t begin = m_bondStart[p], end = m_bondStart[p + 1];
+    if (begin == end) continue;
+    Eigen::Vector3d f = Eigen::Vector3d::Zero(), tq = Eigen::Vector3d::Zero();
+    for (std::uint32_t c = begin; c < end; ++c) {
+      const std::uint32_t b = m_bondOf[c];
+      if (m_bondSide[c] == 0) {
+        f -= B.forceOnSecond[b];
+        tq += B.torqueOnFirst[b];
+      } else {
+        f += B.forceOnSecond[b];
+        tq += B.torqueOnSecond[b];
+      }
+    }
+    st.force[p] += f;
+    st.torque[p] += tq;
+  }
+}
+
+void BondSystem::recordBreak(ParticleSystem& system, std::uint32_t b, double time, BondFailureMode mode) {
+  const auto& st = system.store();
+  const std::uint32_t i = m_bonds.first[b], j = m_bonds.second[b];
+  const Eigen::Vector3d d = system.config().periodic.minimumImage(st.position[j] - st.position[i]);
+  BondBreakEvent e;
+  e.time = time;
+  e.first = i;
+  e.second = j;
+  e.position = st.position[i] + d * (st.radius[i] / (st.radius[i] + st.radius[j]));
+  e.mode = mode;
+  e.sigma = m_bonds.sigma[b];
+  e.tau = m_bonds.tau[b];
+  m_events.push_back(e);
+  m_bonds.status[b] = BondStatus::Broken;
+  m_bonds.forceOnSecond[b].setZero();
+  m_bonds.torqueOnFirst[b].setZero();
+  m_bonds.torqueOnSecond[b].setZero();
+  system.exclusions().remove(i, j);  // contact takes the pair over at the next neighbour build
+  ++m_brokenCount;
+  m_indexDirty = true;
+}
+
+void BondSystem::breakBond(ParticleSystem& system, std::size_t b, double time) {
+  if (b >= m_bonds.size()) throw ParameterError("breakBond: bond " + std::to_string(b) + " does not exist");
+  if (m_bonds.status[b] == BondStatus::Broken) return;
+  const BondFailureMode mode =
+      m_bonds.status[b] == BondStatus::Flagged ? BondFailureMode(m_bonds.failureMode[b]) : BondFailureMode::None;
+  if (m_bonds.status[b] == BondStatus::Flagged && m_flagged > 0) --m_flagged;
+  recordBreak(system, std::uint32_t(b), time, mode);
+  std::size_t w = 0;  // drop from the active list (kept ascending)
+  for (std::size_t a = 0; a < m_active.size(); ++a)
+    if (m_active[a] != b) m_active[w++] = m_active[a];
+  m_active.resize(w);
+}
+
+void BondSystem::commit(ParticleSystem& system, double time) {
+  if (m_flagged == 0) return;
+  std::size_t w = 0;
+  for (std::size_t a = 0; a < m_active.size(); ++a) {
+    const std::uint32_t b = m_active[a];
+    if (m_bonds.status[b] == BondStatus::Flagged)
+      recordBreak(system, b, time, BondFailureMode(m_bonds.failureMode[b]));
+    else
+      m_active[w++] = b;
+  }
+  m_active.resize(w);
+  m_flagged = 0;
+}
+
+void BondSystem::intactBondsPerParticle(std::size_t particleCount, std::vector<double>& out) const {
+  out.assign(particleCount, 0.0);
+  for (std::uint32_t b : m_active) {
+    if (m_bonds.first[b] < particleCount) out[m_bonds.first[b]] += 1.0;
+    if (m_bonds.second[b] < particleCount) out[m_bonds.second[b]] += 1.0;
+  }
+}
+
+double BondSystem::advisedTimeStep(const ParticleSystem& system) const {
+  const auto& st = system.store();
+  std::vector<double> kt(st.size(), 0.0), kr(st.size(), 0.0);
+  for (std::uint32_t b : m_active) {
+    const std::uint32_t i = m_bonds.first[b], j = m_bonds.second[b];
+    const BondType& t = m_bonds.types[m_bonds.type[b]];
+    const BondSection s = bondSection(st.radius[i], st.radius[j], t.radiusMultiplier);
+    const BondStiffness k = bondStiffness(s, t.youngsModulus, t.poissonRatio, st.radius[i], st.radius[j]);
+    kt[i] += k.normal + k.shear;
+    kt[j] += k.normal + k.shear;
+    kr[i] += k.bend + k.twist + k.shear * st.radius[i] * st.radius[i];
+    kr[j] += k.bend + k.twist + k.shear * st.radius[j] * st.radius[j];
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t p = 0; p < st.size(); ++p) {
+    if (kt[p] > 0) best = std::min(best, std::sqrt(st.mass[p] / kt[p]));
+    if (kr[p] > 0) best = std::min(best, std::sqrt(1.0 / (st.inverseInertia[p] * kr[p])));
+  }
+  return 0.2 * best;
+}
+
+double BondSystem::elasticEnergy(const ParticleSystem& system) const {
+  const auto& st = system.store();
+  double e = 0.0;
+  for (std::uint32_t b : m_active) {
+    const std::uint32_t i = m_bonds.first[b], j = m_bonds.second[b];
+    const BondType& t = m_bonds.types[m_bonds.type[b]];
+    const BondSection s = bondSection(st.radius[i], st.radius[j], t.radiusMultiplier);
+    const BondStiffness k = bondStiffness(s, t.youngsModulus, t.poissonRatio, st.radius[i], st.radius[j]);
+    e += 0.5 * m_bonds.normalForce[b] * m_bonds.normalForce[b] / k.normal +
+         0.5 * m_bonds.shearForce[b].squaredNorm() / k.shear +
+         0.5 * m_bonds.twistMoment[b] * m_bonds.twistMoment[b] / k.twist +
+         0.5 * m_bonds.bendMoment[b].squaredNorm() / k.bend;
+  }
+  return e;
+}
+
+}  // namespace icebond::ice

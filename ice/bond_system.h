@@ -1,0 +1,92 @@
+#pragma once
+// BondSystem: the parallel bonds of a particle system as a ParticleInteraction (DESIGN.md sections
+// 3 and 4). Each step (phase 4) it evaluates every intact bond in parallel into the bond arrays,
+// flags bonds whose stress test fails, then gathers forces and torques per particle over a CSR of the
+// particle's bonds in fixed order (deterministic for any thread count). In commit (phase 9) it breaks
+// the flagged bonds for good, records a break event, and removes the pair from the contact
+// exclusions, so the next neighbour build hands the pair to Hertz–Mindlin contact.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "ice/bond_failure.h"
+#include "ice/bond_store.h"
+#include "ice/particle_interaction.h"
+
+namespace icebond::ice {
+
+class ParticleSystem;
+
+// One broken bond.
+struct BondBreakEvent {
+  double time = 0.0;                                 // end of the step it broke in [s]
+  std::uint32_t first = 0, second = 0;               // particles (first < second) [-]
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // bond centre [m]
+  BondFailureMode mode = BondFailureMode::None;      // tension or shear
+  double sigma = 0.0;                                // normal stress measure at break [Pa]
+  double tau = 0.0;                                  // shear stress measure at break [Pa]
+};
+
+struct BondSystemConfig {
+  // null: BeamStressCriterion(normalStress)
+  std::shared_ptr<const BondFailureCriterion> criterion;
+  NormalStressMeasure normalStress = NormalStressMeasure::TensionOnly;
+  bool breakable = true;  // false: never flag (elastic lattice tests)
+};
+
+class BondSystem : public ParticleInteraction {
+ public:
+  explicit BondSystem(BondSystemConfig config = {});
+
+  BondStore& bonds() { return m_bonds; }
+  const BondStore& bonds() const { return m_bonds; }
+  const BondFailureCriterion& criterion() const { return *m_criterion; }
+  std::uint16_t addType(const BondType& t) { return m_bonds.addType(t); }
+
+  // Bonds particles i and j of the system with their current distance as rest length, and excludes
+  // the pair from contact. Returns the bond index.
+  std::size_t addBond(ParticleSystem& system, std::uint32_t i, std::uint32_t j, std::uint16_t type);
+
+  // ParticleInteraction
+  void addForces(ParticleSystem& system, double dt) override;
+  void commit(ParticleSystem& system, double time) override;
+
+  // Breaks bond b at once (scripted cuts); the event gets mode None.
+  void breakBond(ParticleSystem& system, std::size_t b, double time);
+
+  std::size_t intactCount() const { return m_active.size(); }
+  std::size_t brokenCount() const { return m_brokenCount; }
+  const std::vector<BondBreakEvent>& events() const { return m_events; }
+  // Intact bonds per particle, as doubles (for VTK scalars).
+  void intactBondsPerParticle(std::size_t particleCount, std::vector<double>& out) const;
+  // Bond evaluations so far (benchmarks).
+  std::uint64_t bondUpdates() const { return m_updates; }
+  // Largest stable step estimate of the bonded lattice: 0.2 min_i sqrt(m_i / sum k) over translation
+  // (kn A + ks A per bond) and rotation (kn I + ks J + ks A R^2 per bond) [s]; infinity without bonds.
+  double advisedTimeStep(const ParticleSystem& system) const;
+  // Elastic energy stored in intact bonds [J].
+  double elasticEnergy(const ParticleSystem& system) const;
+
+ private:
+  void rebuildIndex(std::size_t particleCount);
+  void recordBreak(ParticleSystem& system, std::uint32_t b, double time, BondFailureMode mode);
+
+  BondSystemConfig m_config;
+  std::shared_ptr<const BondFailureCriterion> m_criterion;
+  const BeamStressCriterion* m_beam = nullptr;  // m_criterion when it is the default (inlined)
+  BondStore m_bonds;
+  std::vector<std::uint32_t> m_active;  // intact bond indices, ascending
+  // CSR of intact bonds per particle: m_bondOf[m_bondStart[p] .. m_bondStart[p+1]) are bond indices,
+  // ascending, with m_bondSide = 0 where p is the first particle, 1 where it is the second.
+  std::vector<std::uint32_t> m_bondStart, m_bondOf;
+  std::vector<std::uint8_t> m_bondSide;
+  std::vector<std::uint32_t> m_fill;  // scratch of rebuildIndex
+  bool m_indexDirty = true;
+  std::size_t m_flagged = 0;
+  std::size_t m_brokenCount = 0;
+  std::uint64_t m_updates = 0;
+  std::vector<BondBreakEvent> m_events;
+};
+
+}  // namespace icebond::ice

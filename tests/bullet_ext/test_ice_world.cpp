@@ -1,0 +1,105 @@
+// IceWorld: particles against ordinary Bullet bodies (reaction onto the body, momentum
+// conservation), friction on an incline against rigid-body theory, determinism.
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bullet_ext/bullet_eigen.h"
+#include "bullet_ext/ice_world.h"
+
+using namespace icebond;
+using namespace icebond::btx;
+
+TEST(IceWorld, ParticlePushesDynamicBodyAndConservesMomentum) {
+  IceWorldConfig c;
+  c.timeStep = 2e-5;
+  c.particles.gravity.setZero();
+  IceWorld world(c);
+  world.setGravity(btVector3(0, 0, 0));
+  ice::Material ice = ice::defaultIce();
+  ice.restitution = 0.5;
+  world.particles().setMaterial(0, ice);
+  btTransform pose;
+  pose.setIdentity();
+  pose.setOrigin(btVector3(1.0, 0.05, -0.02));
+  const double boxMass = 500.0;
+  btRigidBody& box = world.createBody(std::make_unique<btBoxShape>(btVector3(0.5, 0.5, 0.5)), BodyKind::Dynamic,
+                                      boxMass, pose, &ice);
+  world.particles().addParticle({0.0, 0.0, 0.0}, 0.38);
+  world.particles().store().velocity[0] = {2.0, 0.0, 0.0};
+  const double m = world.particles().store().mass[0];
+  const Eigen::Vector3d p0 = m * world.particles().store().velocity[0];
+  for (int k = 0; k < 5000; ++k) world.step();
+  const Eigen::Vector3d p1 = m * world.particles().store().velocity[0] + boxMass * toEigen(box.getLinearVelocity());
+  EXPECT_GT(box.getLinearVelocity().x(), 0.1) << "the box must have been pushed";
+  EXPECT_LT((p1 - p0).norm(), 1e-9 * p0.norm()) << "momentum before " << p0.transpose() << " after " << p1.transpose();
+}
+
+namespace {
+// A sphere on a plane inclined by theta about y; returns the acceleration along the slope [m/s^2]
+// measured between t = 0.2 s and 0.7 s (after the normal contact has settled).
+double slopeAcceleration(double thetaDeg, double mu, bool rotationLocked, double* slip = nullptr) {
+  IceWorldConfig c;
+  c.timeStep = 5e-5;
+  IceWorld world(c);
+  const double theta = thetaDeg * M_PI / 180.0;
+  ice::Material ice = ice::defaultIce();
+  ice.friction = mu;
+  world.particles().setMaterial(0, ice);
+  const Eigen::Quaterniond tilt(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()));
+  btTransform pose(toBullet(tilt), btVector3(0, 0, 0));
+  world.createBody(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), BodyKind::Static, 0, pose, &ice);
+  const Eigen::Vector3d normal = tilt * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d downSlope = tilt * Eigen::Vector3d::UnitX();  // rotation about +y tips +x downwards
+  const double r = 0.38;
+  // start at the static Hertz overlap so the normal contact hardly oscillates
+  world.particles().addParticle(r * normal, r);
+  if (rotationLocked) world.particles().store().flags[0] |= ice::kParticleNoRotation;
+  auto steps = [&](double seconds) {
+    for (long k = 0, n = std::lround(seconds / c.timeStep); k < n; ++k) world.step();
+  };
+  steps(0.2);
+  const double v0 = world.particles().store().velocity[0].dot(downSlope);
+  steps(0.5);
+  const double v1 = world.particles().store().velocity[0].dot(downSlope);
+  if (slip) {
+    const auto& st = world.particles().store();
+    const Eigen::Vector3d contactVelocity = st.velocity[0] + st.angularVelocity[0].cross(-r * normal);
+    *slip = contactVelocity.norm();
+  }
+  return (v1 - v0) / 0.5;
+}
+constexpr double g = 9.80665;
+}  // namespace
+
+TEST(IceWorld, LockedSphereSticksBelowFrictionAngle) {
+  // friction angle atan(0.3) = 16.7 deg; at 12 deg a non-rolling sphere must not slide
+  const double a = slopeAcceleration(12.0, 0.3, true);
+  EXPECT_NEAR(a, 0.0, 1e-3);
+}
+
+TEST(IceWorld, LockedSphereSlidesAboveFrictionAngle) {
+  const double theta = 25.0 * M_PI / 180.0;
+  const double expected = g * (std::sin(theta) - 0.3 * std::cos(theta));
+  EXPECT_NEAR(slopeAcceleration(25.0, 0.3, true), expected, 0.02 * expected);
+}
+
+TEST(IceWorld, FreeSphereRollsWithoutSlipBelowLimit) {
+  // rolling without slip needs tan(theta) <= 7/2 mu; then a = 5/7 g sin(theta)
+  const double theta = 20.0 * M_PI / 180.0;
+  double slip = 0;
+  const double expected = 5.0 / 7.0 * g * std::sin(theta);
+  EXPECT_NEAR(slopeAcceleration(20.0, 0.3, false, &slip), expected, 0.02 * expected);
+  EXPECT_LT(slip, 1e-3) << "contact point speed";
+}
+
+TEST(IceWorld, FreeSphereRollsAndSlidesAboveLimit) {
+  // tan(theta) > 7/2 mu (theta > 46.4 deg for mu = 0.3): slides and spins, a = g (sin - mu cos)
+  const double theta = 55.0 * M_PI / 180.0;
+  double slip = 0;
+  const double expected = g * (std::sin(theta) - 0.3 * std::cos(theta));
+  EXPECT_NEAR(slopeAcceleration(55.0, 0.3, false, &slip), expected, 0.02 * expected);
+  EXPECT_GT(slip, 0.1);
+}
