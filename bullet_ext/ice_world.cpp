@@ -2,8 +2,10 @@
 
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "bullet_ext/bullet_eigen.h"
@@ -60,6 +62,18 @@ void flattenShape(const btCollisionShape* shape, const btTransform& local,
   } else {
     out.emplace_back(shape, local);
   }
+}
+// Bullet gives a plane an infinite AABB; a plane whose normal is a coordinate axis is bounded
+// along that axis (floors, seabeds, walls), which keeps its candidates to the particles near it.
+void planeBounds(const btCollisionShape& shape, const btTransform& pose, btVector3& lo, btVector3& hi) {
+  const auto& plane = static_cast<const btStaticPlaneShape&>(shape);
+  const btVector3 n = pose.getBasis() * plane.getPlaneNormal().normalized();
+  const btVector3 point = pose * (plane.getPlaneNormal().normalized() * plane.getPlaneConstant());
+  for (int d = 0; d < 3; ++d)
+    if (std::abs(std::abs(n[d]) - 1.0) < 1e-12) {
+      lo[d] = n[d] > 0 ? -1e300 : point[d];  // the half-space behind the plane is solid
+      hi[d] = n[d] > 0 ? point[d] : 1e300;
+    }
 }
 }  // namespace
 
@@ -176,6 +190,7 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
     const btTransform pose = bodyPose * leaf.local;
     btVector3 aabbMin, aabbMax;
     leaf.shape->getAabb(pose, aabbMin, aabbMax);
+    if (leaf.shape->getShapeType() == STATIC_PLANE_PROXYTYPE) planeBounds(*leaf.shape, pose, aabbMin, aabbMax);
     const Eigen::Vector3d pad = Eigen::Vector3d::Constant(reach);
     b.candidates.clear();
     m_particles.neighbors().forEachParticleNear(toEigen(aabbMin) - pad, toEigen(aabbMax) + pad,

@@ -1,0 +1,119 @@
+// The icebond CLI: versions, outputs of a run, and clear errors with a non-zero exit on bad input.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+struct Result {
+  int code;
+  std::string output;
+};
+Result cli(const std::string& args) {
+  const std::string cmd = std::string(ICEBOND_CLI_PATH) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int status = pipe ? pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+fs::path tempDir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("icebond_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  return p;
+}
+}  // namespace
+
+TEST(Cli, VersionNamesBulletAndDoublePrecision) {
+  const Result r = cli("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("IceBond"), std::string::npos);
+  EXPECT_NE(r.output.find("double precision"), std::string::npos) << r.output;
+}
+
+TEST(Cli, HelpOnEverySubcommand) {
+  EXPECT_EQ(cli("--help").code, 0);
+  EXPECT_EQ(cli("run --help").code, 0);
+  EXPECT_EQ(cli("bench --help").code, 0);
+  const Result r = cli("run impact --help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("restitution"), std::string::npos);
+}
+
+TEST(Cli, RunWritesTimeSeriesSceneIniAndVtk) {
+  const fs::path out = tempDir("run");
+  const Result r = cli("run granular-bed --out " + out.string() +
+                       " --set particles=300 --set duration=0.01 --set output-interval=0.005 --vtk-every 1 -q");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "timeseries.csv"));
+  EXPECT_TRUE(fs::exists(out / "particles.pvd"));
+  EXPECT_TRUE(fs::exists(out / "particles_000002.vtu"));
+  std::ifstream ini(out / "scene.ini");
+  std::stringstream s;
+  s << ini.rdbuf();
+  EXPECT_NE(s.str().find("particles = 300"), std::string::npos);
+  // scene.ini repeats the run
+  const fs::path again = tempDir("again");
+  EXPECT_EQ(cli("run granular-bed --out " + again.string() + " --config " + (out / "scene.ini").string() + " -q").code, 0);
+  std::ifstream a(out / "timeseries.csv"), b(again / "timeseries.csv");
+  std::stringstream sa, sb;
+  sa << a.rdbuf();
+  sb << b.rdbuf();
+  EXPECT_EQ(sa.str(), sb.str());
+  fs::remove_all(out);
+  fs::remove_all(again);
+}
+
+TEST(Cli, BadInputGivesClearErrorAndNonZeroExit) {
+  const fs::path out = tempDir("bad");
+  struct Case {
+    std::string args, expect;
+  } cases[] = {
+      {"run impact --out " + out.string() + " --set radius=-0.1", "'radius' = -0.1"},
+      {"run impact --out " + out.string() + " --set dt=0", "'dt' = 0"},
+      {"run impact --out " + out.string() + " --set dt=-1e-5", "'dt'"},
+      {"run no-such-scene --out " + out.string(), "unknown scene 'no-such-scene'"},
+      {"run impact --out " + out.string() + " --set radius", "malformed --set 'radius'"},
+      {"run impact --out " + out.string() + " --set colour=blue", "unknown parameter 'colour'"},
+      {"run impact --out " + out.string() + " --set speed=fast", "'speed' = 'fast' is not a number"},
+      {"run impact --out " + out.string() + " --config /no/such/file.ini", "cannot read config file"},
+      {"run impact --out " + out.string() + " --set mode=cube", "not one of"},
+      {"run impact", "--out"},
+      {"bench no-such-bench", "unknown benchmark"},
+      {"frobnicate", "unknown command"},
+  };
+  for (const auto& c : cases) {
+    const Result r = cli(c.args);
+    EXPECT_NE(r.code, 0) << c.args;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << "\n" << r.output;
+  }
+  fs::remove_all(out);
+}
+
+TEST(Cli, MalformedConfigNamesTheLine) {
+  const fs::path dir = tempDir("cfg");
+  fs::create_directories(dir);
+  {
+    std::ofstream f(dir / "bad.ini");
+    f << "# comment\nradius = 0.3\nthis line has no equals sign\n";
+  }
+  const Result r = cli("run impact --out " + (dir / "o").string() + " --config " + (dir / "bad.ini").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("bad.ini:3"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+TEST(Cli, BenchPrintsParticleStepsPerSecondLast) {
+  const Result r = cli("bench granular-bed --particles 1200 --steps 20 --threads 1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::string last = r.output.substr(0, r.output.find_last_not_of("\n") + 1);
+  last = last.substr(last.find_last_of('\n') + 1);
+  EXPECT_EQ(last.rfind("particle_steps_per_s=", 0), 0u) << last;
+}
