@@ -1,0 +1,107 @@
+#pragma once
+// Lumped-mass mooring line after Hall & Goupee 2015 (Ocean Eng. 104:590-603) and MoorDyn v2: N
+// segments of equal unstretched length l between N+1 nodes, node 0 at end A (anchor), node N at end
+// B (fairlead).
+//   segment i (nodes i, i+1): tension-only axial spring T = EA (l*/l - 1) for l* > l plus internal
+//     damping BA * (dl*/dt)/l, both along the segment;
+//   node i: mass m_i = massPerLength * l_i (l_i = half of each adjacent segment), submerged weight,
+//     added mass rho V_i [Ca_n (I - q q^T) + Ca_t q q^T], Morison drag 1/2 rho Cd_n d l_i |u_p| u_p
+//     (normal) and 1/2 rho Cd_t pi d l_i |u_q| u_q (tangential) on the velocity relative to the
+//     current, q the node tangent (direction from node i-1 to node i+1);
+//   seabed: vertical spring-damper ((z_b - z) k_b - v_z c_b) d l_i below the seabed, friction
+//     (SeabedFrictionModel) on the horizontal velocity.
+// Time integration: semi-implicit (symplectic) Euler, v += a dt, x += v dt, stable for dt below
+// stableTimeStep() (docs/mooring.md). All arrays are allocated at construction; a step allocates nothing.
+#include <Eigen/Core>
+#include <vector>
+
+#include "mooring/line_properties.h"
+
+namespace icebond::mooring {
+
+enum class LineEnd { A = 0, B = 1 };  // A: node 0 (anchor end), B: node N (fairlead end)
+
+enum class EndCondition {
+  Fixed,      // does not move
+  Kinematic,  // position and velocity prescribed (setEndKinematics), e.g. a fairlead on a hull
+  Free,       // integrated like an inner node, with an optional external force (a broken line's end)
+};
+
+class LumpedMassLine {
+ public:
+  LumpedMassLine(const LineProperties& properties, const MooringEnvironment& environment, double unstretchedLength,
+                 int segmentCount);
+
+  int segmentCount() const { return m_segmentCount; }
+  int nodeCount() const { return m_segmentCount + 1; }
+  double unstretchedLength() const { return m_unstretchedLength; }
+  const LineProperties& properties() const { return m_properties; }
+  const MooringEnvironment& environment() const { return m_environment; }
+
+  // Sets every node position (size nodeCount()), zero velocities, forgets seabed stick points.
+  void setShape(const std::vector<Eigen::Vector3d>& positions);
+  // Places the nodes on the analytic elastic catenary (frictionless seabed if the anchor is on it)
+  // between `anchor` (end A) and `fairlead` (end B), zero velocity.
+  void setCatenaryShape(const Eigen::Vector3d& anchor, const Eigen::Vector3d& fairlead);
+
+  void setEndCondition(LineEnd end, EndCondition condition);
+  EndCondition endCondition(LineEnd end) const { return m_endCondition[static_cast<int>(end)]; }
+  // Kinematic ends: position [m] and velocity [m/s] at the current time.
+  void setEndKinematics(LineEnd end, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity);
+  // Free ends: an external force on the end node [N].
+  void setEndExternalForce(LineEnd end, const Eigen::Vector3d& force);
+  // Mass-proportional damping -rate * m * v on every node, for settling to rest only [1/s].
+  void setSettlingDampingRate(double rate);
+
+  // Evaluates all forces at the current state (a step does this itself).
+  void computeForces();
+  // Advances free nodes by dt (forces evaluated at the start of the step); kinematic ends keep
+  // the kinematics last set. Throws std::runtime_error if a node position becomes non-finite.
+  void step(double dt);
+  // Largest stable step of the scheme for this line, with a safety factor 0.5 [s].
+  double stableTimeStep() const;
+
+  // After computeForces()/step(): the force the line exerts on whatever holds end `end` (tension,
+  // internal damping, and the end node's share of weight, drag and seabed force) [N].
+  Eigen::Vector3d endForce(LineEnd end) const;
+  double segmentTension(int segment) const { return m_segmentTension[segment]; }  // axial spring [N]
+  const Eigen::Vector3d& nodePosition(int node) const { return m_position[node]; }
+  const Eigen::Vector3d& nodeVelocity(int node) const { return m_velocity[node]; }
+  double nodeMass(int node) const { return m_nodeMass[node]; }
+  double seabedNormalForce(int node) const { return m_seabedNormalForce[node]; }  // [N]
+  // Kinetic energy of the line (structural mass) [J].
+  double kineticEnergy() const;
+
+ private:
+  int endNode(LineEnd end) const { return end == LineEnd::A ? 0 : m_segmentCount; }
+  bool isIntegrated(int node) const;
+
+  // constant model
+  LineProperties m_properties;
+  MooringEnvironment m_environment;
+  double m_unstretchedLength;               // [m]
+  int m_segmentCount;
+  double m_segmentLength;                   // l [m]
+  double m_internalDamping;                 // BA [N s]
+  double m_submergedWeightPerLength;        // [N/m]
+  std::vector<double> m_nodeMass;           // structural mass (N+1) [kg]
+  std::vector<double> m_nodeLength;         // length attributed to each node (N+1) [m]
+  EndCondition m_endCondition[2] = {EndCondition::Fixed, EndCondition::Kinematic};
+  Eigen::Vector3d m_endExternalForce[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // [N]
+  double m_settlingDampingRate = 0.0;       // [1/s]
+
+  // state
+  std::vector<Eigen::Vector3d> m_position;  // node positions (N+1) [m]
+  std::vector<Eigen::Vector3d> m_velocity;  // node velocities (N+1) [m/s]
+  std::vector<Eigen::Vector2d> m_stickPoint;  // seabed stick anchor per node (N+1) [m]
+  std::vector<char> m_onSeabed;             // node in seabed contact at the last evaluation (N+1)
+
+  // forces (filled by computeForces)
+  std::vector<Eigen::Vector3d> m_segmentForce;  // (T + damping) along the segment, acting on node i (N) [N]
+  std::vector<double> m_segmentTension;         // spring tension (N) [N]
+  std::vector<Eigen::Vector3d> m_tangent;       // node unit tangents (N+1)
+  std::vector<Eigen::Vector3d> m_force;         // net force per node (N+1) [N]
+  std::vector<double> m_seabedNormalForce;      // (N+1) [N]
+};
+
+}  // namespace icebond::mooring
