@@ -1,0 +1,161 @@
+// WAMIT .1 / .hst readers: a small file written here (CRLF, ULEN = 2, known signs) read back with
+// the redimensionalisation of the WAMIT manual; malformed files name the line; and the real OC3-Hywind
+// files (tests/data/oc3_hywind, provenance in its README) against the values NREL published.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+#include "hydro/added_mass.h"
+#include "hydro/hull_profile.h"
+#include "hydro/wamit_reader.h"
+
+using namespace icebond::hydro;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path writeFile(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("icebond_wamit_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+std::string expectFormatError(const fs::path& p, bool radiation) {
+  try {
+    if (radiation) readWamitRadiation(p);
+    else readWamitHydrostatics(p);
+  } catch (const WamitFormatError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no WamitFormatError for " << p;
+  return "";
+}
+
+const fs::path kOc3 = fs::path(ICEBOND_TEST_DATA_DIR) / "oc3_hywind";
+
+}  // namespace
+
+TEST(WamitReader, SmallRadiationFileUnitsAndSigns) {
+  // PER=-1 (omega 0), PER=0 (omega inf), two finite periods listed in descending period order
+  const std::string text =
+      " -1.0  1 1  1.0E+01\r\n"
+      " -1.0  1 5 -2.0E+00\r\n"
+      "  0.0  1 1  8.0E+00\r\n"
+      "  0.0  5 5  3.0D+00\r\n"
+      "\r\n"
+      " 12.566371  1 1  9.0E+00  1.0E-01\r\n"
+      " 12.566371  1 5 -2.5E+00 -4.0E-02\r\n"
+      " 6.2831853  1 1  8.5E+00  2.0E-01\r\n"
+      " 6.2831853  5 5  3.5E+00  5.0E-02\r\n";
+  const fs::path p = writeFile("small.1", text);
+  WamitScaling sc;
+  sc.density = 1000.0;
+  sc.length = 2.0;
+  const WamitRadiation r = readWamitRadiation(p, sc);
+  ASSERT_EQ(r.frequencies.size(), 2u);
+  EXPECT_NEAR(r.frequencies[0], 0.5, 1e-6);  // ascending omega
+  EXPECT_NEAR(r.frequencies[1], 1.0, 1e-6);
+  EXPECT_TRUE(r.hasZero);
+  EXPECT_TRUE(r.hasInfinite);
+  EXPECT_DOUBLE_EQ(r.addedMassZero(0, 0), 1000.0 * 8 * 10.0);      // rho L^3
+  EXPECT_DOUBLE_EQ(r.addedMassZero(0, 4), 1000.0 * 16 * -2.0);     // rho L^4, sign kept
+  EXPECT_DOUBLE_EQ(r.addedMassInfinite(4, 4), 1000.0 * 32 * 3.0);  // rho L^5, Fortran D exponent
+  EXPECT_DOUBLE_EQ(r.addedMass[0](0, 0), 1000.0 * 8 * 9.0);
+  EXPECT_NEAR(r.damping[0](0, 0), 1000.0 * 0.5 * 8 * 0.1, 1e-7 * 400);     // rho omega L^3 (PER to 8 digits)
+  EXPECT_NEAR(r.damping[0](0, 4), 1000.0 * 0.5 * 16 * -0.04, 1e-7 * 320);  // rho omega L^4
+  EXPECT_NEAR(r.damping[1](4, 4), 1000.0 * 1.0 * 32 * 0.05, 1e-7 * 1600);   // rho omega L^5
+  EXPECT_EQ(r.damping[1](0, 4), 0.0);
+  fs::remove(p);
+}
+
+TEST(WamitReader, SmallHydrostaticsFile) {
+  const fs::path p = writeFile("small.hst", "1 1 0.0\n3 3 2.5E+00\r\n4 4 -1.0E+01\r\n3 5 1.0E+00\n");
+  WamitScaling sc;
+  sc.density = 1000.0;
+  sc.gravity = 10.0;
+  sc.length = 2.0;
+  const Matrix6d c = readWamitHydrostatics(p, sc);
+  EXPECT_DOUBLE_EQ(c(2, 2), 1e4 * 4 * 2.5);   // rho g L^2
+  EXPECT_DOUBLE_EQ(c(3, 3), 1e4 * 16 * -10);  // rho g L^4
+  EXPECT_DOUBLE_EQ(c(2, 4), 1e4 * 8 * 1.0);   // rho g L^3
+  EXPECT_EQ(c(4, 2), 0.0);
+  fs::remove(p);
+}
+
+TEST(WamitReader, MalformedFilesNameTheLine) {
+  struct Case {
+    const char* text;
+    bool radiation;
+    const char* expectLine;
+    const char* expectWhat;
+  };
+  const Case cases[] = {
+      {"-1 1 1 1.0\r\n-1 1 5 abc\r\n", true, "line 2", "Abar = 'abc'"},
+      {"-1 1 1 1.0\n\n10.0 1 1 1.0\n", true, "line 3", "damping column"},
+      {"10.0 7 1 1.0 2.0\n", true, "line 1", "DOF index I = '7'"},
+      {"10.0 1 1 1.0 2.0 3.0\n", true, "line 1", "4 or 5 fields"},
+      {"10.0 1 1 1.0 2.0\n10.0 1 1 1.0 2.0\n", true, "line 2", "duplicate"},
+      {"1 1 0.0\n3 3\n", false, "line 2", "3 fields"},
+      {"1 1 0.0\n3 3 1.0E+400\n", false, "line 2", "not a finite number"},
+  };
+  int k = 0;
+  for (const Case& c : cases) {
+    const fs::path p = writeFile("bad" + std::to_string(k++), c.text);
+    const std::string msg = expectFormatError(p, c.radiation);
+    EXPECT_NE(msg.find(c.expectLine), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.expectWhat), std::string::npos) << msg;
+    EXPECT_NE(msg.find(p.string()), std::string::npos) << msg;
+    fs::remove(p);
+  }
+  const fs::path empty = writeFile("empty", "\r\n\r\n");
+  EXPECT_NE(expectFormatError(empty, true).find("no data"), std::string::npos);
+  fs::remove(empty);
+  EXPECT_NE(expectFormatError("/nonexistent/x.1", true).find("cannot open"), std::string::npos);
+}
+
+// The real OC3-Hywind files (ULEN = 1, rho = 1025, g = 9.80665): the README's reference values.
+TEST(WamitReader, Oc3HywindHydrostatics) {
+  const Matrix6d c = readWamitHydrostatics(kOc3 / "Spar.hst");
+  EXPECT_NEAR(c(2, 2), 332941.0, 1.0);            // rho g Cbar33 [N/m], OC3 report eq. 4-3
+  EXPECT_NEAR(c(3, 3), -4.99918e9, 1e4);          // [N m/rad]
+  EXPECT_NEAR(c(4, 4), -4.99918e9, 1e4);
+  EXPECT_EQ(c(0, 0), 0.0);
+}
+
+TEST(WamitReader, Oc3HywindRadiation) {
+  const WamitRadiation r = readWamitRadiation(kOc3 / "Spar.1");
+  ASSERT_EQ(r.frequencies.size(), 100u);
+  EXPECT_NEAR(r.frequencies.front(), 0.05, 1e-5);
+  EXPECT_NEAR(r.frequencies.back(), 5.0, 1e-4);
+  EXPECT_NEAR(r.addedMassZero(0, 0), 1025.0 * 7787.967, 1.0);  // A11(omega = 0) [kg]
+  EXPECT_NEAR(r.addedMassInfinite(0, 0), 1025.0 * 7569.865, 1.0);
+  EXPECT_LT(r.addedMassZero(0, 4), 0.0);  // A15 < 0: added mass centre below the origin
+  EXPECT_GT(r.addedMassZero(1, 3), 0.0);  // A24 = -A15 (axisymmetric)
+  // Morison Ca of the OC3 report: A11(0) / (rho V0) = 0.969954 with V0 = 8029.21 m^3
+  EXPECT_NEAR(r.addedMassZero(0, 0) / (1025.0 * 8029.21), 0.969954, 1e-6);
+  // B = rho omega Bbar: first finite row, omega = 2 pi / 125.664
+  EXPECT_NEAR(r.damping[0](0, 0), 1025.0 * (2 * M_PI / 125.664) * 8.205935e-02, 1e-6);
+  for (std::size_t k = 0; k < r.frequencies.size(); ++k) {
+    EXPECT_GE(r.damping[k](0, 0), 0.0);
+    EXPECT_GE(r.damping[k](2, 2), 0.0);
+  }
+}
+
+// Our profile code and strip theory on the OC3 geometry (Jonkman 2010, NREL/TP-500-47535, table 2-1:
+// D = 6.5 m above z = -4 m, taper to 9.4 m at z = -12 m, keel at -120 m): displaced volume equals
+// WAMIT's PtfmVol0 = 8029.21 m^3 within 0.05 %; strip theory (Ca = 1) is within 7 % of WAMIT's
+// A_inf in A11 and A15 and within 10 % in A55 (measured +8 %: the z^2 weight stresses the keel,
+// where the 3-D end effect that strip theory ignores is largest).
+TEST(WamitReader, Oc3GeometryAgreesWithStripTheory) {
+  const HullProfile oc3({{-120.0, 4.7}, {-12.0, 4.7}, {-4.0, 3.25}, {10.0, 3.25}});
+  EXPECT_NEAR(oc3.uprightBelow().volume, 8029.21, 0.0005 * 8029.21);
+  const Matrix6d a = stripTheoryAddedMass(oc3, 1025.0);
+  const WamitRadiation r = readWamitRadiation(kOc3 / "Spar.1");
+  EXPECT_NEAR(a(0, 0), r.addedMassInfinite(0, 0), 0.07 * r.addedMassInfinite(0, 0));
+  EXPECT_NEAR(a(0, 4), r.addedMassInfinite(0, 4), 0.07 * std::abs(r.addedMassInfinite(0, 4)));
+  EXPECT_NEAR(a(4, 4), r.addedMassInfinite(4, 4), 0.10 * r.addedMassInfinite(4, 4));
+}
