@@ -1,0 +1,29 @@
+#pragma once
+// Reader for MoorDyn v2 input files (https://moordyn.readthedocs.io, "The v2 Input File"): the
+// LINE TYPES, POINTS, LINES, FAILURE and OPTIONS sections, for a mooring of lines that each run
+// from a Fixed (anchor) point to a Vessel/Coupled (fairlead) point. Anything this model cannot
+// represent (free or body points, rods, bodies, bending stiffness, nonlinear tables, waves,
+// currents, point masses on fairleads) and any unknown section, option or malformed entry throws
+// icebond::ParameterError naming the file, the line number, the entry and the allowed values.
+// OUTPUTS entries are read and ignored. Seabed friction read from a MoorDyn file uses MoorDyn's
+// saturated-damping model so that both codes run the same physics.
+#include <filesystem>
+#include <istream>
+#include <string>
+#include <vector>
+
+#include "mooring/mooring_system.h"
+
+namespace icebond::mooring {
+
+struct MoorDynInput {
+  MooringSystemConfig config;               // lines (anchor world, fairlead vessel frame), environment, dtM
+  std::vector<std::string> lineTypeNames;   // one per line, as in the file
+  std::vector<int> lineIds;                 // the file's line IDs, in config order
+  std::vector<std::string> ignoredOptions;  // options accepted without effect here (dtIC, TmaxIC, ...)
+};
+
+MoorDynInput readMoorDynFile(const std::filesystem::path& file);
+MoorDynInput parseMoorDyn(std::istream& in, const std::string& sourceName);
+
+}  // namespace icebond::mooring

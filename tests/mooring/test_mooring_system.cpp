@@ -1,0 +1,196 @@
+// The mooring system as a hull load: a symmetric spread at rest, its stiffness against the analytic
+// catenary derivative, the dynamic lines against the statics, line failure, and input checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "ice/validation.h"
+#include "mooring/mooring_system.h"
+
+using namespace icebond::mooring;
+
+namespace {
+
+// n lines evenly spaced, line 1 at +x; short chains in 50 m of water.
+MooringSystemConfig spread(int n, MooringModel model, int segments = 20) {
+  MooringSystemConfig c;
+  c.environment.waterDepth = 50.0;
+  c.model = model;
+  LineProperties p;
+  p.name = "test chain";
+  p.diameter = 0.05;
+  p.massPerLength = 50.0;
+  p.axialStiffness = 1e8;
+  p.tangentialAddedMassCoefficient = 0.5;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    MooringLineDefinition l;
+    l.properties = p;
+    l.unstretchedLength = 100.0;
+    l.segmentCount = segments;
+    l.fairlead = Eigen::Vector3d(2.0 * std::cos(a), 2.0 * std::sin(a), -5.0);
+    l.anchor = Eigen::Vector3d(82.0 * std::cos(a), 82.0 * std::sin(a), -50.0);
+    c.lines.push_back(l);
+  }
+  return c;
+}
+
+HullState stateAt(double t, const Eigen::Vector3d& offset, const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero()) {
+  HullState s;
+  s.time = t;
+  s.position.head<3>() = offset;
+  s.velocity.head<3>() = velocity;
+  s.pose = Eigen::Isometry3d::Identity();
+  s.pose.translation() = offset;
+  return s;
+}
+
+}  // namespace
+
+TEST(MooringSystem, SymmetricSpreadAtRestHasEqualPretensionsAndNoNetHorizontalForce) {
+  // statics
+  MooringSystem statics(spread(6, MooringModel::QuasiStaticCatenary));
+  const auto sols = statics.staticSolutions(Eigen::Isometry3d::Identity());
+  for (const auto& s : sols) EXPECT_NEAR(s.topTension(), sols[0].topTension(), 1e-9 * sols[0].topTension());
+  const Vector6d w0 = statics.staticWrench(Eigen::Isometry3d::Identity());
+  EXPECT_LT(w0.head<2>().norm(), 1e-9 * sols[0].topTension());
+  EXPECT_NEAR(w0(2), -6 * sols[0].verticalForce, 1e-9 * sols[0].verticalForce);
+  EXPECT_LT(w0.tail<3>().norm(), 1e-8 * sols[0].topTension());
+  // dynamic lines settled at rest: the same within the discretisation
+  MooringSystem dynamic(spread(6, MooringModel::LumpedMass));
+  dynamic.settle(Eigen::Isometry3d::Identity(), 20.0, 1.0);
+  const Vector6d w = dynamic.wrench(stateAt(0, Eigen::Vector3d::Zero()));
+  const auto names = dynamic.columns();
+  ASSERT_EQ(names.size(), 6u);
+  EXPECT_EQ(names[0], "tension_line01_N");
+  const auto t = dynamic.values();
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(t[i], t[0], 1e-6 * t[0]);
+    EXPECT_NEAR(t[i], sols[0].topTension(), 0.01 * sols[0].topTension());
+  }
+  std::printf("pretension: catenary %.1f N, lumped mass %.1f N; net horizontal force %.3e N\n", sols[0].topTension(),
+              t[0], w.head<2>().norm());
+  EXPECT_LT(w.head<2>().norm(), 1e-6 * t[0]);
+}
+
+TEST(MooringSystem, SurgeStiffnessEqualsTheCatenaryDerivative) {
+  MooringSystem system(spread(6, MooringModel::QuasiStaticCatenary));
+  const Matrix6d k = system.stiffness(Eigen::Isometry3d::Identity());
+  // independent reference: per line, dH/dx from the inverse of Jonkman's analytic span Jacobian,
+  // projected on surge, plus the geometric term H / span for the transverse part
+  double reference = 0;
+  const auto sols = system.staticSolutions(Eigen::Isometry3d::Identity());
+  for (int i = 0; i < system.lineCount(); ++i) {
+    const auto& d = system.config().lines[i];
+    const Eigen::Vector3d r = system.fairleadWorld(i, Eigen::Isometry3d::Identity()) - d.anchor;
+    const double span = std::hypot(r.x(), r.y()), c = r.x() / span, s = r.y() / span;
+    const Eigen::Matrix2d kl = catenaryForceJacobian(system.catenaryLine(i), sols[i]);
+    reference += kl(0, 0) * c * c + sols[i].horizontalForce / span * s * s;
+  }
+  std::printf("surge stiffness: system finite difference %.3f N/m, analytic %.3f N/m\n", k(0, 0), reference);
+  EXPECT_NEAR(k(0, 0), reference, 1e-5 * reference);
+  EXPECT_NEAR(k(1, 1), k(0, 0), 1e-5 * reference);  // a spread of 6 is isotropic
+  EXPECT_NEAR(k(0, 1), 0.0, 1e-5 * reference);
+  EXPECT_GT(k(2, 2), 0.0);
+}
+
+TEST(MooringSystem, DynamicLinesReproduceTheStaticSurgeStiffness) {
+  // settled dynamic lines at +-0.5 m surge: force difference over 1 m vs the catenary secant.
+  // 40 segments of 2.5 m: with 20 segments of 5 m the coarse touchdown gives -4 %, 80 give -0.07 %
+  const Eigen::Vector3d offset(0.5, 0, 0);
+  MooringSystem plus(spread(6, MooringModel::LumpedMass, 40)), minus(spread(6, MooringModel::LumpedMass, 40));
+  Eigen::Isometry3d pp = Eigen::Isometry3d::Identity(), pm = Eigen::Isometry3d::Identity();
+  pp.translation() = offset;
+  pm.translation() = -offset;
+  plus.settle(pp, 80.0, 1.0);
+  minus.settle(pm, 80.0, 1.0);
+  const double fPlus = plus.wrench(stateAt(0, offset))(0), fMinus = minus.wrench(stateAt(0, -offset))(0);
+  const double dynamicK = -(fPlus - fMinus) / 1.0;
+  const double staticK =
+      -(plus.staticWrench(pp)(0) - plus.staticWrench(pm)(0)) / 1.0;  // same secant on the catenary
+  std::printf("secant surge stiffness over +-0.5 m: lumped mass %.2f N/m, catenary %.2f N/m\n", dynamicK, staticK);
+  EXPECT_NEAR(dynamicK, staticK, 0.02 * staticK);
+}
+
+TEST(MooringSystem, LineFailsAtATimeAndTheOthersGoOn) {
+  auto config = spread(6, MooringModel::LumpedMass, 10);
+  config.lines[0].failure.time = 0.5;  // line 1, anchored at +x
+  MooringSystem system(config);
+  system.settle(Eigen::Isometry3d::Identity(), 10.0, 1.0);
+  // a 1-DOF surge hull of 2e5 kg driven by the mooring alone
+  const double mass = 2e5, dt = 0.01;
+  double x = 0, v = 0;
+  for (int k = 0; k < 300; ++k) {
+    const HullState s0 = stateAt(k * dt, {x, 0, 0}, {v, 0, 0});
+    const double fx = system.wrench(s0)(0);
+    v += dt * fx / mass;
+    x += dt * v;
+    system.advance(s0, stateAt((k + 1) * dt, {x, 0, 0}, {v, 0, 0}), dt);
+  }
+  ASSERT_EQ(system.failureEvents().size(), 1u);
+  EXPECT_EQ(system.failureEvents()[0].line, 0);
+  EXPECT_EQ(system.failureEvents()[0].reason, "time");
+  EXPECT_NEAR(system.failureEvents()[0].time, 0.5, dt + 1e-9);
+  EXPECT_TRUE(system.failed(0));
+  EXPECT_EQ(system.values()[0], 0.0);
+  for (int i = 1; i < 6; ++i) EXPECT_GT(system.values()[i], 1e3);
+  // without line 1 the spread pulls the hull towards -x
+  std::printf("after line 1 failed at 0.5 s: surge %.3f m at 3 s; line 4 tension %.0f N\n", x, system.values()[3]);
+  EXPECT_LT(x, -0.05);
+  // its fairlead end was released: the broken line falls towards the seabed
+  EXPECT_LT(system.line(0).nodePosition(system.line(0).segmentCount()).z(), -5.5);
+}
+
+TEST(MooringSystem, LineFailsAboveATension) {
+  auto config = spread(6, MooringModel::LumpedMass, 10);
+  MooringSystem probe(config);
+  const double pretension = probe.values()[3];
+  config.lines[3].failure.tension = 1.10 * pretension;  // line 4, anchored at -x
+  MooringSystem system(config);
+  system.settle(Eigen::Isometry3d::Identity(), 10.0, 1.0);
+  // pull the hull gently towards +x (prescribed motion x = a t^2 / 2, a = 0.02 m/s^2: no snap loads)
+  const double dt = 0.01, a = 0.02;
+  for (int k = 0; k < 3000 && system.failureEvents().empty(); ++k) {
+    const double t0 = k * dt, t1 = (k + 1) * dt;
+    const HullState s0 = stateAt(t0, {0.5 * a * t0 * t0, 0, 0}, {a * t0, 0, 0});
+    const HullState s1 = stateAt(t1, {0.5 * a * t1 * t1, 0, 0}, {a * t1, 0, 0});
+    system.wrench(s0);
+    system.advance(s0, s1, dt);
+  }
+  ASSERT_EQ(system.failureEvents().size(), 1u);
+  const auto& e = system.failureEvents()[0];
+  std::printf("line 4 failed at %.2f s with %.0f N (threshold %.0f N)\n", e.time, e.tension, 1.1 * pretension);
+  EXPECT_EQ(e.line, 3);
+  EXPECT_EQ(e.reason, "tension");
+  EXPECT_GT(e.tension, 1.10 * pretension);
+  EXPECT_LT(e.tension, 1.15 * pretension);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(system.failed(i), i == 3) << "line " << i + 1;
+  }
+}
+
+TEST(MooringSystem, BadInputNamesParameterValueAndRange) {
+  auto expectError = [](MooringSystemConfig c, const std::string& what) {
+    try {
+      MooringSystem s(c);
+      FAIL() << "accepted: " << what;
+    } catch (const icebond::ParameterError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(what), std::string::npos) << m;
+      EXPECT_NE(m.find("allowed"), std::string::npos) << m;
+    }
+  };
+  auto c = spread(3, MooringModel::LumpedMass);
+  c.lines[1].properties.axialStiffness = -5e7;
+  expectError(c, "axialStiffness");
+  c = spread(3, MooringModel::LumpedMass);
+  c.lines[2].unstretchedLength = 60.0;  // chord to the anchor is 91.8 m
+  expectError(c, "line 3 parameter 'unstretchedLength");
+  c = spread(3, MooringModel::LumpedMass);
+  c.lines[0].fairlead.z() = -60.0;  // seabed at -50 m
+  expectError(c, "line 1 fairlead z");
+  c = spread(3, MooringModel::LumpedMass);
+  c.environment.waterDepth = -1;
+  expectError(c, "waterDepth");
+}
