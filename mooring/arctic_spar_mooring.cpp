@@ -185,6 +185,15 @@ ArcticSparMooringDesign designArcticSparMooring(const ArcticSparMooringDesignInp
   return out;
 }
 
+std::unique_ptr<MooringSystem> makeArcticSparMooring(const ArcticSparMooringDesign& design, MooringModel model,
+                                                     const Eigen::Isometry3d& pose, double settleDuration) {
+  MooringSystemConfig c = design.config;
+  c.model = model;
+  auto system = std::make_unique<MooringSystem>(c, pose);
+  if (model == MooringModel::LumpedMass && settleDuration > 0) system->settle(pose, settleDuration, 0.5);
+  return system;
+}
+
 std::string ArcticSparMooringDesign::report() const {
   std::ostringstream s;
   char b[256];

@@ -13,6 +13,7 @@
 //   unknowns d and the horizontal pretension H0, solved by Newton's method on the two targets with
 //            every tension and stiffness taken from the elastic catenary (Jonkman 2007); the line
 //            length and anchor radius follow from the catenary of H0.
+#include <memory>
 #include <string>
 
 #include "mooring/mooring_system.h"
@@ -75,6 +76,14 @@ struct ArcticSparMooringDesign {
 };
 
 ArcticSparMooringDesign designArcticSparMooring(const ArcticSparMooringDesignInputs& inputs = {});
+
+// The designed mooring as a hull load: lines placed on their catenaries for the hull at `pose`;
+// lumped-mass lines are then relaxed for settleDuration seconds with settling damping 0.5 1/s so
+// that they start at their own discrete equilibrium (no start-up transient).
+std::unique_ptr<MooringSystem> makeArcticSparMooring(const ArcticSparMooringDesign& design,
+                                                     MooringModel model = MooringModel::LumpedMass,
+                                                     const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity(),
+                                                     double settleDuration = 60.0);
 
 // Studless chain of nominal diameter d [m] with the inputs' coefficients.
 LineProperties studlessChain(double nominalDiameter, const ArcticSparMooringDesignInputs& inputs);

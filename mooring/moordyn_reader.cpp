@@ -345,6 +345,72 @@ class Parser {
 
 MoorDynInput parseMoorDyn(std::istream& in, const std::string& sourceName) { return Parser(sourceName).parse(in); }
 
+void writeMoorDyn(const MooringSystemConfig& c, std::ostream& out, const std::string& title) {
+  c.validate();
+  out.precision(10);
+  out << "--------------------- MoorDyn Input File ------------------------------------\n" << title << "\n";
+  out << "----------------------- LINE TYPES ------------------------------------------\n"
+      << "TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx\n(name) (m) (kg/m) (N) (N-s/-) (-) (-) (-) (-) (-)\n";
+  std::vector<std::string> names;
+  std::vector<std::string> typeOfLine;
+  for (const auto& l : c.lines) {
+    std::string name = l.properties.name;
+    for (auto& ch : name)
+      if (std::isspace(static_cast<unsigned char>(ch))) ch = '_';
+    typeOfLine.push_back(name);
+    if (std::find(names.begin(), names.end(), name) != names.end()) continue;
+    names.push_back(name);
+    const auto& p = l.properties;
+    out << name << " " << p.diameter << " " << p.massPerLength << " " << p.axialStiffness << " "
+        << (p.internalDampingRatio > 0 ? -p.internalDampingRatio : p.internalDamping) << " 0 "
+        << p.normalDragCoefficient << " " << p.normalAddedMassCoefficient << " " << p.tangentialDragCoefficient << " "
+        << p.tangentialAddedMassCoefficient << "\n";
+  }
+  out << "---------------------- POINTS --------------------------------\n"
+      << "ID Attachment X Y Z Mass Volume CdA Ca\n(#) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)\n";
+  const int n = static_cast<int>(c.lines.size());
+  for (int i = 0; i < n; ++i) {
+    const auto& a = c.lines[i].anchor;
+    out << i + 1 << " Fixed " << a.x() << " " << a.y() << " " << a.z() << " 0 0 0 0\n";
+  }
+  for (int i = 0; i < n; ++i) {
+    const auto& f = c.lines[i].fairlead;
+    out << n + i + 1 << " Vessel " << f.x() << " " << f.y() << " " << f.z() << " 0 0 0 0\n";
+  }
+  out << "---------------------- LINES --------------------------------------\n"
+      << "ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs\n(#) (name) (#) (#) (m) (-) (-)\n";
+  for (int i = 0; i < n; ++i)
+    out << i + 1 << " " << typeOfLine[i] << " " << i + 1 << " " << n + i + 1 << " " << c.lines[i].unstretchedLength
+        << " " << c.lines[i].segmentCount << " -\n";
+  bool anyFailure = false;
+  for (const auto& l : c.lines) anyFailure |= std::isfinite(l.failure.time) || std::isfinite(l.failure.tension);
+  if (anyFailure) {
+    out << "---------------------- FAILURE -----------------------------------\n"
+        << "Point Line(s) FailTime FailTen\n(#) (#) (s) (N)\n";
+    for (int i = 0; i < n; ++i) {
+      const auto& f = c.lines[i].failure;
+      if (!std::isfinite(f.time) && !std::isfinite(f.tension)) continue;
+      out << n + i + 1 << " " << i + 1 << " " << (std::isfinite(f.time) ? f.time : 1e30) << " "
+          << (std::isfinite(f.tension) ? f.tension : 1e30) << "\n";
+    }
+  }
+  const auto& e = c.environment;
+  out << "---------------------- OPTIONS -----------------------------------------\n";
+  if (c.maximumLineTimeStep > 0) out << c.maximumLineTimeStep << " dtM - line time step (s)\n";
+  out << e.gravity << " g - gravity (m/s^2)\n"
+      << e.waterDensity << " rho - water density (kg/m^3)\n"
+      << e.waterDepth << " WtrDpth - water depth (m)\n"
+      << e.seabedStiffness << " kBot - seabed stiffness (Pa/m)\n"
+      << e.seabedDamping << " cBot - seabed damping (Pa-s/m)\n";
+  if (e.seabedFrictionCoefficient > 0 && e.frictionModel == SeabedFrictionModel::MoorDynSaturatedDamping)
+    out << e.seabedFrictionCoefficient << " FrictionCoefficient - seabed friction (-)\n"
+        << e.frictionDamping << " FricDamp - friction damping (s/m)\n"
+        << e.staticDynamicFrictionScale << " StatDynFricScale - (-)\n";
+  out << "------------------------- OUTPUTS --------------------------------------------\n";
+  for (int i = 0; i < n; ++i) out << "FairTen" << i + 1 << "\n";
+  out << "END\n------------------------- need this line -------------------------------------\n";
+}
+
 MoorDynInput readMoorDynFile(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw ParameterError("MoorDyn file '" + file.string() + "' cannot be opened");

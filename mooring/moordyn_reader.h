@@ -9,6 +9,7 @@
 // saturated-damping model so that both codes run the same physics.
 #include <filesystem>
 #include <istream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -25,5 +26,10 @@ struct MoorDynInput {
 
 MoorDynInput readMoorDynFile(const std::filesystem::path& file);
 MoorDynInput parseMoorDyn(std::istream& in, const std::string& sourceName);
+
+// Writes `config` as a MoorDyn v2 input file (one line type per distinct LineProperties name,
+// anchors as Fixed points, fairleads as Vessel points, failures, options), so the same mooring can
+// be run in MoorDyn. Friction is written only with the MoorDyn saturated-damping model.
+void writeMoorDyn(const MooringSystemConfig& config, std::ostream& out, const std::string& title);
 
 }  // namespace icebond::mooring

@@ -40,3 +40,18 @@ TEST(ArcticSparMooring, DesignMeetsSurgePeriodAndLine8Tension) {
   // every line keeps chain on the seabed at the mean offset (anchors see no uplift)
   for (const auto& s : system.staticSolutions(pose)) EXPECT_GT(s.groundedLength, 50.0);
 }
+
+TEST(ArcticSparMooring, SettledLumpedMassLinesCarryTheDesignPretension) {
+  ArcticSparMooringDesignInputs in;
+  in.segmentCount = 30;  // keeps the test fast; the scene runs the default
+  const ArcticSparMooringDesign d = designArcticSparMooring(in);
+  auto system = makeArcticSparMooring(d, MooringModel::LumpedMass, Eigen::Isometry3d::Identity(), 80.0);
+  HullState rest;
+  const Vector6d w = system->wrench(rest);
+  const auto t = system->values();
+  std::printf("lumped-mass pretension %.5g N (catenary %.5g N, %.3f %%), vertical load %.5g N (catenary %.5g N)\n",
+              t[7], d.pretension, 100 * (t[7] / d.pretension - 1), -w(2), d.verticalLoadOnHull);
+  for (int i = 0; i < 14; ++i) EXPECT_NEAR(t[i], d.pretension, 0.01 * d.pretension) << "line " << i + 1;
+  EXPECT_NEAR(-w(2), d.verticalLoadOnHull, 0.01 * d.verticalLoadOnHull);
+  EXPECT_LT(w.head<2>().norm(), 1e-4 * d.pretension);
+}

@@ -80,3 +80,24 @@ TEST(MoorDynReader, MalformedOrUnsupportedFilesGiveClearErrors) {
   std::istringstream rods("--- ROD TYPES ---\n");
   EXPECT_THROW(parseMoorDyn(rods, "memory"), icebond::ParameterError);
 }
+
+TEST(MoorDynReader, WrittenFileReadsBackToTheSameMooring) {
+  const MoorDynInput in = readMoorDynFile(kData + "three_line_chain.dat");
+  std::stringstream file;
+  writeMoorDyn(in.config, file, "round trip");
+  const MoorDynInput back = parseMoorDyn(file, "round trip");
+  ASSERT_EQ(back.config.lines.size(), in.config.lines.size());
+  for (std::size_t i = 0; i < in.config.lines.size(); ++i) {
+    const auto &a = in.config.lines[i], &b = back.config.lines[i];
+    EXPECT_TRUE(a.anchor.isApprox(b.anchor, 1e-9));
+    EXPECT_TRUE(a.fairlead.isApprox(b.fairlead, 1e-9));
+    EXPECT_DOUBLE_EQ(a.unstretchedLength, b.unstretchedLength);
+    EXPECT_EQ(a.segmentCount, b.segmentCount);
+    EXPECT_DOUBLE_EQ(a.properties.axialStiffness, b.properties.axialStiffness);
+    EXPECT_DOUBLE_EQ(a.properties.internalDampingRatio, b.properties.internalDampingRatio);
+    EXPECT_DOUBLE_EQ(a.properties.tangentialDragCoefficient, b.properties.tangentialDragCoefficient);
+    EXPECT_DOUBLE_EQ(a.failure.time, b.failure.time);
+  }
+  EXPECT_DOUBLE_EQ(back.config.environment.waterDepth, 50.0);
+  EXPECT_DOUBLE_EQ(back.config.maximumLineTimeStep, 0.002);
+}
