@@ -3,6 +3,7 @@
 // surge-only free decay of a rigid mass M + A11 on the dynamic lines (the full 6-DOF decay with
 // the hull is the `free-decay` scene).
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <memory>
@@ -219,9 +220,12 @@ int runDecay(const RunContext& ctx) {
   sum.add("surge_period_design_s", d.surgePeriodEstimate, "2 pi sqrt((M + A11)/K11), catenary K11");
   sum.add("surge_period_paper_s", 272.3, "Jang & Kim 2021 Table 2");
   sum.add("final_amplitude_m", std::abs(x));
-  if (ctx.log)
-    *ctx.log << "surge decay (" << p.getText("model") << "): period " << period << " s over " << upCrossings.size()
-             << " up-crossings (design " << d.surgePeriodEstimate << " s, paper 272.3 s)\n";
+  if (ctx.log) {
+    char line[256];
+    std::snprintf(line, sizeof(line), "surge decay (%s): period %.2f s over %zu up-crossings (design %.2f s, paper 272.3 s)\n",
+                  p.getText("model").c_str(), period, upCrossings.size(), d.surgePeriodEstimate);
+    *ctx.log << line;
+  }
   return 0;
 }
 

@@ -9,7 +9,7 @@
 
 using namespace icebond::mooring;
 
-TEST(ArcticSparMooring, DesignMeetsSurgePeriodAndLine8Tension) {
+TEST(MooringArcticSpar, DesignMeetsSurgePeriodAndLine8Tension) {
   const ArcticSparMooringDesign d = designArcticSparMooring();
   std::cout << d.report();
   ASSERT_EQ(d.config.lines.size(), 14u);
@@ -41,7 +41,7 @@ TEST(ArcticSparMooring, DesignMeetsSurgePeriodAndLine8Tension) {
   for (const auto& s : system.staticSolutions(pose)) EXPECT_GT(s.groundedLength, 50.0);
 }
 
-TEST(ArcticSparMooring, SettledLumpedMassLinesCarryTheDesignPretension) {
+TEST(MooringArcticSpar, SettledLumpedMassLinesCarryTheDesignPretension) {
   ArcticSparMooringDesignInputs in;
   in.segmentCount = 30;  // keeps the test fast; the scene runs the default
   const ArcticSparMooringDesign d = designArcticSparMooring(in);

@@ -38,7 +38,7 @@ CatenaryLine makeLine(const Case& c) {
 
 }  // namespace
 
-TEST(Catenary, ShapeEndpointReproducesSpansAndTopTension) {
+TEST(MooringCatenary, ShapeEndpointReproducesSpansAndTopTension) {
   for (const auto& c : kCases) {
     SCOPED_TRACE(c.name);
     const CatenaryLine line = makeLine(c);
@@ -60,7 +60,7 @@ TEST(Catenary, ShapeEndpointReproducesSpansAndTopTension) {
   EXPECT_GT(taut.horizontalForce, 2.0 * kCases[4].weight * kCases[4].length);
 }
 
-TEST(Catenary, GroundedFrictionReducesAnchorTension) {
+TEST(MooringCatenary, GroundedFrictionReducesAnchorTension) {
   const Case& c = kCases[2];
   const auto s = solveCatenary(makeLine(c), c.x, c.z);
   ASSERT_GT(s.groundedLength, 0.0);
@@ -70,7 +70,7 @@ TEST(Catenary, GroundedFrictionReducesAnchorTension) {
   EXPECT_EQ(solveCatenary(makeLine(slack), slack.x, slack.z).anchorHorizontalForce, 0.0);
 }
 
-TEST(Catenary, ForceJacobianMatchesFiniteDifferenceOfTheSolver) {
+TEST(MooringCatenary, ForceJacobianMatchesFiniteDifferenceOfTheSolver) {
   for (const auto& c : kCases) {
     SCOPED_TRACE(c.name);
     const CatenaryLine line = makeLine(c);
@@ -90,7 +90,7 @@ TEST(Catenary, ForceJacobianMatchesFiniteDifferenceOfTheSolver) {
   }
 }
 
-TEST(Catenary, BadInputNamesTheParameter) {
+TEST(MooringCatenary, BadInputNamesTheParameter) {
   CatenaryLine line = makeLine(kCases[0]);
   line.axialStiffness = -1e8;
   try {

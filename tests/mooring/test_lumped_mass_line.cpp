@@ -101,13 +101,13 @@ TEST_P(SettlesToCatenary, FairleadForcesAndTouchdown) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(LumpedMassLine, SettlesToCatenary,
+INSTANTIATE_TEST_SUITE_P(MooringLumpedMassLine, SettlesToCatenary,
                          ::testing::Values(SettleCase{"grounded", 1e8, 80.0, 45.0},
                                            SettleCase{"suspended", 1e8, 86.0, 45.0},
                                            SettleCase{"nearly_taut", 1e7, 87.0, 50.0}),
                          [](const auto& info) { return std::string(info.param.name); });
 
-TEST(LumpedMassLine, AxialWaveTravelsAtSqrtEAOverM) {
+TEST(MooringLumpedMassLine, AxialWaveTravelsAtSqrtEAOverM) {
   LineProperties p = testChain();
   p.normalDragCoefficient = p.tangentialDragCoefficient = 0.0;
   p.normalAddedMassCoefficient = p.tangentialAddedMassCoefficient = 0.0;
@@ -192,7 +192,7 @@ double pullResting(double pullOverFriction, double& expectedSliding) {
 
 }  // namespace
 
-TEST(LumpedMassLine, SeabedFrictionHoldsBelowMuWeightAndSlidesAbove) {
+TEST(MooringLumpedMassLine, SeabedFrictionHoldsBelowMuWeightAndSlidesAbove) {
   double expected = 0;
   const double held = pullResting(0.5, expected);
   std::printf("pull 0.5 mu W: centre moved %.3e m\n", held);

@@ -23,7 +23,7 @@ std::string errorOf(const std::string& file) {
 }
 }  // namespace
 
-TEST(MoorDynReader, ReadsLineTypesPointsLinesFailureAndOptions) {
+TEST(MooringMoorDynReader, ReadsLineTypesPointsLinesFailureAndOptions) {
   const MoorDynInput in = readMoorDynFile(kData + "three_line_chain.dat");
   ASSERT_EQ(in.config.lines.size(), 3u);
   const auto& l1 = in.config.lines[0];
@@ -56,7 +56,7 @@ TEST(MoorDynReader, ReadsLineTypesPointsLinesFailureAndOptions) {
   EXPECT_NEAR(system.values()[2], system.values()[0], 1e-6 * system.values()[0]);
 }
 
-TEST(MoorDynReader, MalformedOrUnsupportedFilesGiveClearErrors) {
+TEST(MooringMoorDynReader, MalformedOrUnsupportedFilesGiveClearErrors) {
   std::string m = errorOf("malformed_number.dat");
   EXPECT_NE(m.find("line 6"), std::string::npos) << m;
   EXPECT_NE(m.find("'EA' = '1.0E8x'"), std::string::npos) << m;
@@ -81,7 +81,7 @@ TEST(MoorDynReader, MalformedOrUnsupportedFilesGiveClearErrors) {
   EXPECT_THROW(parseMoorDyn(rods, "memory"), icebond::ParameterError);
 }
 
-TEST(MoorDynReader, WrittenFileReadsBackToTheSameMooring) {
+TEST(MooringMoorDynReader, WrittenFileReadsBackToTheSameMooring) {
   const MoorDynInput in = readMoorDynFile(kData + "three_line_chain.dat");
   std::stringstream file;
   writeMoorDyn(in.config, file, "round trip");
