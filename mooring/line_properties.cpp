@@ -47,7 +47,7 @@ void MooringEnvironment::validate() const {
   requireNonNegative("seabedDamping [Pa s/m]", seabedDamping);
   requireRange("seabedFrictionCoefficient [-]", seabedFrictionCoefficient, 0.0, true, 10.0, true);
   requirePositive("seabedTangentialStiffness [Pa/m]", seabedTangentialStiffness);
-  requirePositive("frictionDamping [s/m]", frictionDamping);
+  requirePositive("frictionDamping [N s/m]", frictionDamping);
   requireRange("staticDynamicFrictionScale [-]", staticDynamicFrictionScale, 0.0, false, 100.0, true);
   (void)kHuge;
 }

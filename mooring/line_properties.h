@@ -13,8 +13,8 @@ enum class SeabedFrictionModel {
   // tangential spring of a DEM contact): the node stays put (up to a small elastic creep) while
   // the pull stays below mu * normal force and slides at mu * normal force above it. Default.
   StickSlip,
-  // MoorDyn v2's saturated damping: F = -min(mu * frictionDamping * |v|, mu * N) v/|v|. A line
-  // under a steady pull below mu * N creeps at |v| = pull / (mu * frictionDamping): it never sticks.
+  // MoorDyn v2's saturated damping: F = -min(mu * frictionDamping * |v|, mu * N) v/|v| per node. A
+  // line under a steady pull below mu * N creeps at |v| = pull / (nodes * mu * frictionDamping): it never sticks.
   MoorDynSaturatedDamping,
 };
 
@@ -58,7 +58,8 @@ struct MooringEnvironment {
   SeabedFrictionModel frictionModel = SeabedFrictionModel::StickSlip;
   // StickSlip: tangential stick-spring stiffness per unit contact area [Pa/m].
   double seabedTangentialStiffness = 3.0e6;
-  // MoorDynSaturatedDamping: MoorDyn's FricDamp [s/m] and StatDynFricScale [-].
+  // MoorDynSaturatedDamping: MoorDyn's FricDamp, a damper per node whatever its length, scaled
+  // by mu (force = mu * frictionDamping * |v|) [N s/m], and StatDynFricScale [-].
   double frictionDamping = 200.0;
   double staticDynamicFrictionScale = 1.0;
 

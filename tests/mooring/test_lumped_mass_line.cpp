@@ -152,13 +152,14 @@ namespace {
 
 // A straight line resting on the seabed, both ends free, pulled at end B along +x for 4 s.
 // Returns the displacement of its centre of mass [m].
-double pullResting(double pullOverFriction, double& expectedSliding) {
+double pullResting(double pullOverFriction, double& expectedSliding,
+                   SeabedFrictionModel model = SeabedFrictionModel::StickSlip) {
   LineProperties p = testChain();
   p.normalDragCoefficient = p.tangentialDragCoefficient = 0.0;
   p.tangentialAddedMassCoefficient = 0.0;
   MooringEnvironment env = shallow();
   env.seabedFrictionCoefficient = 0.5;
-  env.frictionModel = SeabedFrictionModel::StickSlip;
+  env.frictionModel = model;
   const double length = 20.0;
   const int segments = 20;
   LumpedMassLine line(p, env, length, segments);
@@ -200,4 +201,18 @@ TEST(MooringLumpedMassLine, SeabedFrictionHoldsBelowMuWeightAndSlidesAbove) {
   const double slid = pullResting(1.5, expected);
   std::printf("pull 1.5 mu W: centre moved %.4f m, rigid sliding (P - mu W)/M t^2/2 = %.4f m\n", slid, expected);
   EXPECT_NEAR(slid, expected, 0.03 * expected);
+}
+
+TEST(MooringLumpedMassLine, MoorDynSaturatedDampingFrictionCreepsUnderAnyPull) {
+  // MoorDyn v2's friction is a saturated damper, F = -min(mu FricDamp |v|, mu N) per node (FricDamp
+  // does not scale with the node's length or weight): under a pull below mu W the whole line
+  // creeps at v = P / (nodes mu FricDamp). This documents the difference from the stick-slip default.
+  double unused = 0;
+  const double moved = pullResting(0.5, unused, SeabedFrictionModel::MoorDynSaturatedDamping);
+  const MooringEnvironment env;
+  const double w = (50.0 - 1025.0 * M_PI / 4 * 0.05 * 0.05) * 9.81, pull = 0.5 * 0.5 * w * 20.0;
+  const double damping = 21 * 0.5 * env.frictionDamping, mass = 50.0 * 20.0, tau = mass / damping, t = 4.0;
+  const double expected = pull / damping * (t - tau * (1 - std::exp(-t / tau)));
+  std::printf("MoorDyn friction, pull 0.5 mu W: centre moved %.4f m in 4 s (damper %.4f m)\n", moved, expected);
+  EXPECT_NEAR(moved, expected, 0.02 * expected);
 }

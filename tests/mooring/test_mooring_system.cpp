@@ -194,3 +194,24 @@ TEST(MooringSystem, BadInputNamesParameterValueAndRange) {
   c.environment.waterDepth = -1;
   expectError(c, "waterDepth");
 }
+
+TEST(MooringSystem, DynamicWrenchAtAPitchedOffsetPoseMatchesTheCatenary) {
+  // surge 1 m, heave -0.3 m, pitch 2 deg, yaw 3 deg: forces and moments about the moved reference point
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = (Eigen::AngleAxisd(3 * M_PI / 180, Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(2 * M_PI / 180, Eigen::Vector3d::UnitY()))
+                      .toRotationMatrix();
+  pose.translation() = Eigen::Vector3d(1.0, 0.0, -0.3);
+  MooringSystem system(spread(6, MooringModel::LumpedMass, 40), pose);
+  system.settle(pose, 25.0, 1.0);
+  HullState s;
+  s.pose = pose;
+  const Vector6d dynamic = system.wrench(s);
+  const Vector6d statics = system.staticWrench(pose);
+  const double forceScale = statics.head<3>().norm(), momentScale = 2.0 * forceScale;  // fairlead arms ~ 5 m
+  std::printf("dynamic wrench  %.1f %.1f %.1f | %.1f %.1f %.1f\nstatic wrench   %.1f %.1f %.1f | %.1f %.1f %.1f\n",
+              dynamic(0), dynamic(1), dynamic(2), dynamic(3), dynamic(4), dynamic(5), statics(0), statics(1),
+              statics(2), statics(3), statics(4), statics(5));
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(dynamic(i), statics(i), 0.005 * forceScale) << "force " << i;
+  for (int i = 3; i < 6; ++i) EXPECT_NEAR(dynamic(i), statics(i), 0.005 * momentScale) << "moment " << i;
+}
