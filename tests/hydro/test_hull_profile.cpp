@@ -61,7 +61,7 @@ TEST(HullProfile, UprightIntegralsMatchClosedForms) {
 
 // Nonlinear buoyancy = rho g V_sub for heave offsets that move the waterline along the cone and
 // past its top into the upper cylinder; tolerance 1e-9 relative (exact quadrature of polynomials).
-TEST(NonlinearBuoyancy, HeaveOffsetsAlongTheCone) {
+TEST(HullBuoyancy, HeaveOffsetsAlongTheCone) {
   const HullProfile p = sparProfile();
   const double k = 1.0 / std::tan(40.0 * M_PI / 180.0);
   const double rTop = 18.0 + 7.0 * k;
@@ -91,7 +91,7 @@ TEST(NonlinearBuoyancy, HeaveOffsetsAlongTheCone) {
 // Wall-sided formula, exact while the waterline stays on the cylinder wall: volume unchanged, centre
 // of buoyancy abscissa x_B = sin(t) (z_B + BM (1 + tan^2(t)/2)), BM = I_wp / V, for a rotation t about
 // the waterplane centre. Tolerance 1e-7 relative.
-TEST(NonlinearBuoyancy, TiltedCylinderWallSidedFormula) {
+TEST(HullBuoyancy, TiltedCylinderWallSidedFormula) {
   const double r = 5.0, draft = 20.0;
   const HullProfile p({{-draft, r}, {10.0, r}});
   const WaterProperties water;
@@ -117,7 +117,7 @@ TEST(NonlinearBuoyancy, TiltedCylinderWallSidedFormula) {
 
 // The nonlinear moment of a tilted cone-waterline hull tends to the linear one, -rho g (I_wp + V z_B) t,
 // with an O(t^2) relative difference: within 1e-4 at 0.2 deg.
-TEST(NonlinearBuoyancy, SmallTiltMatchesLinearStiffness) {
+TEST(HullBuoyancy, SmallTiltMatchesLinearStiffness) {
   const HullProfile p = sparProfile();
   const WaterProperties water;
   NonlinearBuoyancy buoyancy(p, water);

@@ -8,7 +8,7 @@
 
 using namespace icebond::hydro;
 
-TEST(MorisonDrag, SteadyCurrentOnCylinder) {
+TEST(HullMorisonDrag, SteadyCurrentOnCylinder) {
   const HullProfile p({{-20.0, 5.0}, {10.0, 5.0}});
   MorisonOptions o;
   o.dragCoefficient = 0.8;
@@ -22,7 +22,7 @@ TEST(MorisonDrag, SteadyCurrentOnCylinder) {
   EXPECT_NEAR(w(2), 0.0, 1e-9);
 }
 
-TEST(MorisonDrag, OpposesHeaveThroughTheKeelAndSurgeThroughTheStrips) {
+TEST(HullMorisonDrag, OpposesHeaveThroughTheKeelAndSurgeThroughTheStrips) {
   const HullProfile p({{-20.0, 5.0}, {10.0, 5.0}});
   MorisonOptions o;
   o.dragCoefficient = 1.0;
@@ -39,7 +39,7 @@ TEST(MorisonDrag, OpposesHeaveThroughTheKeelAndSurgeThroughTheStrips) {
   EXPECT_NEAR(drag.wrench(s)(0), -0.5 * 1025 * 1.0 * 10 * 10 * 0.25, 1e-6);
 }
 
-TEST(MorisonDrag, RejectsBadCoefficient) {
+TEST(HullMorisonDrag, RejectsBadCoefficient) {
   const HullProfile p({{-20.0, 5.0}, {10.0, 5.0}});
   MorisonOptions o;
   o.dragCoefficient = -1;

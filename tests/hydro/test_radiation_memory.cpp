@@ -47,7 +47,7 @@ void gaussTable(std::vector<double>& w, std::vector<Matrix6d>& b, double dw = 0.
 }  // namespace
 
 // K(t) from the tabulated B (dw = 0.01 rad/s) within 0.1 % of K(0) for t in [0, 40] s.
-TEST(RetardationFunction, GaussianDampingMatchesAnalyticTransform) {
+TEST(HullRetardationFunction, GaussianDampingMatchesAnalyticTransform) {
   std::vector<double> w;
   std::vector<Matrix6d> b;
   gaussTable(w, b);
@@ -68,7 +68,7 @@ TEST(RetardationFunction, GaussianDampingMatchesAnalyticTransform) {
 // Forced heave x = a sin(w t) through RadiationMemory (its own 0.05 s sampling, driven with a
 // 0.01 s step): Fourier coefficients of the force over the last 10 periods recover B(w) within 2 %
 // and A(w) - A_inf within 2 % (of |A - A_inf| where it is large, of B/w at the crossing w = w0).
-TEST(RadiationMemory, ForcedHarmonicMotionRecoversFrequencyCoefficients) {
+TEST(HullRadiationMemory, ForcedHarmonicMotionRecoversFrequencyCoefficients) {
   std::vector<double> w;
   std::vector<Matrix6d> b;
   gaussTable(w, b);
@@ -112,7 +112,7 @@ TEST(RadiationMemory, ForcedHarmonicMotionRecoversFrequencyCoefficients) {
   }
 }
 
-TEST(RetardationFunction, RejectsBadInput) {
+TEST(HullRetardationFunction, RejectsBadInput) {
   std::vector<double> w{0.1, 0.1};
   std::vector<Matrix6d> b(2, Matrix6d::Zero());
   EXPECT_THROW(RetardationFunction::fromDamping(w, b, 0.05, 10.0), icebond::ParameterError);

@@ -39,7 +39,7 @@ const fs::path kOc3 = fs::path(ICEBOND_TEST_DATA_DIR) / "oc3_hywind";
 
 }  // namespace
 
-TEST(WamitReader, SmallRadiationFileUnitsAndSigns) {
+TEST(HullWamitReader, SmallRadiationFileUnitsAndSigns) {
   // PER=-1 (omega 0), PER=0 (omega inf), two finite periods listed in descending period order
   const std::string text =
       " -1.0  1 1  1.0E+01\r\n"
@@ -72,7 +72,7 @@ TEST(WamitReader, SmallRadiationFileUnitsAndSigns) {
   fs::remove(p);
 }
 
-TEST(WamitReader, SmallHydrostaticsFile) {
+TEST(HullWamitReader, SmallHydrostaticsFile) {
   const fs::path p = writeFile("small.hst", "1 1 0.0\n3 3 2.5E+00\r\n4 4 -1.0E+01\r\n3 5 1.0E+00\n");
   WamitScaling sc;
   sc.density = 1000.0;
@@ -86,7 +86,7 @@ TEST(WamitReader, SmallHydrostaticsFile) {
   fs::remove(p);
 }
 
-TEST(WamitReader, MalformedFilesNameTheLine) {
+TEST(HullWamitReader, MalformedFilesNameTheLine) {
   struct Case {
     const char* text;
     bool radiation;
@@ -118,7 +118,7 @@ TEST(WamitReader, MalformedFilesNameTheLine) {
 }
 
 // The real OC3-Hywind files (ULEN = 1, rho = 1025, g = 9.80665): the README's reference values.
-TEST(WamitReader, Oc3HywindHydrostatics) {
+TEST(HullWamitReader, Oc3HywindHydrostatics) {
   const Matrix6d c = readWamitHydrostatics(kOc3 / "Spar.hst");
   EXPECT_NEAR(c(2, 2), 332941.0, 1.0);            // rho g Cbar33 [N/m], OC3 report eq. 4-3
   EXPECT_NEAR(c(3, 3), -4.99918e9, 1e4);          // [N m/rad]
@@ -126,7 +126,7 @@ TEST(WamitReader, Oc3HywindHydrostatics) {
   EXPECT_EQ(c(0, 0), 0.0);
 }
 
-TEST(WamitReader, Oc3HywindRadiation) {
+TEST(HullWamitReader, Oc3HywindRadiation) {
   const WamitRadiation r = readWamitRadiation(kOc3 / "Spar.1");
   ASSERT_EQ(r.frequencies.size(), 100u);
   EXPECT_NEAR(r.frequencies.front(), 0.05, 1e-5);
@@ -150,7 +150,7 @@ TEST(WamitReader, Oc3HywindRadiation) {
 // WAMIT's PtfmVol0 = 8029.21 m^3 within 0.05 %; strip theory (Ca = 1) is within 7 % of WAMIT's
 // A_inf in A11 and A15 and within 10 % in A55 (measured +8 %: the z^2 weight stresses the keel,
 // where the 3-D end effect that strip theory ignores is largest).
-TEST(WamitReader, Oc3GeometryAgreesWithStripTheory) {
+TEST(HullWamitReader, Oc3GeometryAgreesWithStripTheory) {
   const HullProfile oc3({{-120.0, 4.7}, {-12.0, 4.7}, {-4.0, 3.25}, {10.0, 3.25}});
   EXPECT_NEAR(oc3.uprightBelow().volume, 8029.21, 0.0005 * 8029.21);
   const Matrix6d a = stripTheoryAddedMass(oc3, 1025.0);

@@ -1,0 +1,161 @@
+#include "scenes/arctic_spar.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <sstream>
+
+#include "ice/validation.h"
+
+namespace icebond::scenes {
+
+void ArcticSparInputs::validate() const {
+  water.validate();
+  requireRange("hull-diameter", hullDiameter, 1.0, true, 500.0, true);
+  requireRange("draft", draft, 1.0, true, waterDepth, false);
+  requireRange("cone-bottom-z", coneBottomZ, -draft, false, 0.0, true);
+  requireRange("cone-top-z", coneTopZ, 0.0, false, deckZ, false);
+  requireRange("cone-angle", coneAngleDeg, 5.0, true, 85.0, true);
+  requireRange("deck-z", deckZ, 0.0, false, 200.0, true);
+  requireNonNegative("mooring-vertical-load", mooringVerticalLoad);
+  requireRange("fairlead-z", fairleadZ, -draft, true, 0.0, true);
+  requireRange("pitch-gyradius", pitchRadiusOfGyration, 1.0, true, 500.0, true);
+  requireRange("yaw-gyradius", yawRadiusOfGyration, 1.0, true, 500.0, true);
+  requireRange("surge-period", targetSurgePeriod, 10.0, true, 5000.0, true);
+  requireRange("pitch-period", targetPitchPeriod, 5.0, true, 500.0, true);
+  addedMass.validate();
+}
+
+namespace {
+
+Eigen::Matrix2d surgePitchMass(const ArcticSparDesign& d, double zG) {
+  const double m = d.mass;
+  const double i55 = m * (d.inputs.pitchRadiusOfGyration * d.inputs.pitchRadiusOfGyration + zG * zG);
+  Eigen::Matrix2d mm;
+  mm << m + d.addedMass(0, 0), m * zG + d.addedMass(0, 4), m * zG + d.addedMass(0, 4), i55 + d.addedMass(4, 4);
+  return mm;
+}
+
+double pitchRestoring(const ArcticSparDesign& d, double zG) {
+  const double rg = d.inputs.water.density * d.inputs.water.gravity;
+  return rg * (d.waterplaneInertia + d.displacedVolume * d.centreOfBuoyancyZ) - d.mass * d.inputs.water.gravity * zG -
+         d.inputs.fairleadZ * d.inputs.mooringVerticalLoad;
+}
+
+template <class F>
+double bisect(F f, double lo, double hi, double target, bool increasing) {
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    const bool above = f(mid) > target;
+    if (above == increasing) hi = mid;
+    else lo = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+SurgePitchPeriods surgePitchPeriods(const ArcticSparDesign& d, double kg, double k) {
+  const double zG = -d.inputs.draft + kg;
+  const double zf = d.inputs.fairleadZ;
+  Eigen::Matrix2d kk;
+  kk << k, k * zf, k * zf, pitchRestoring(d, zG) + k * zf * zf;
+  // generalized symmetric eigenproblem K v = w^2 M v
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(kk, surgePitchMass(d, zG));
+  const Eigen::Vector2d w2 = es.eigenvalues();  // ascending: surge mode first
+  SurgePitchPeriods p;
+  p.surge = w2(0) > 0 ? 2 * M_PI / std::sqrt(w2(0)) : INFINITY;
+  p.pitch = w2(1) > 0 ? 2 * M_PI / std::sqrt(w2(1)) : INFINITY;
+  return p;
+}
+
+ArcticSparDesign designArcticSpar(const ArcticSparInputs& in) {
+  in.validate();
+  ArcticSparDesign d;
+  d.inputs = in;
+  const double r = 0.5 * in.hullDiameter;
+  const double slope = 1.0 / std::tan(in.coneAngleDeg * M_PI / 180.0);  // dr/dz
+  d.coneTopRadius = r + (in.coneTopZ - in.coneBottomZ) * slope;
+  // 1. profile
+  d.profile = hydro::HullProfile({{-in.draft, r}, {in.coneBottomZ, r}, {in.coneTopZ, d.coneTopRadius}, {in.deckZ, d.coneTopRadius}});
+  // 2. hydrostatics
+  const hydro::UprightDisplacement u = d.profile.uprightBelow(0.0);
+  d.waterlineRadius = u.waterlineRadius;
+  d.displacedVolume = u.volume;
+  d.centreOfBuoyancyZ = u.centroidZ;
+  d.waterplaneArea = u.waterplaneArea;
+  d.waterplaneInertia = u.waterplaneInertia;
+  d.hydrostaticStiffness = hydro::buoyancyStiffness(d.profile, in.water);
+  // 3. mass: floats at the draft with the mooring pulling down
+  const double g = in.water.gravity, rho = in.water.density;
+  d.mass = rho * d.displacedVolume - in.mooringVerticalLoad / g;
+  requirePositive("hull mass (rho V - mooring-vertical-load / g)", d.mass);
+  // 4. added mass
+  d.addedMass = hydro::stripTheoryAddedMass(d.profile, rho, in.addedMass);
+  // 5. KG and spring stiffness for the surge and pitch periods
+  const double kgMax = in.draft + (rho * g * (d.waterplaneInertia + d.displacedVolume * d.centreOfBuoyancyZ) -
+                                   in.fairleadZ * in.mooringVerticalLoad) / (d.mass * g);
+  double k = (d.mass + d.addedMass(0, 0)) * std::pow(2 * M_PI / in.targetSurgePeriod, 2);
+  double kg = 0.5 * kgMax;
+  for (d.iterations = 1; d.iterations <= 50; ++d.iterations) {
+    const double kgLo = 1e-3 * in.draft, kgHi = kgMax * (1 - 1e-9);
+    auto pitchOf = [&](double x) { return surgePitchPeriods(d, x, k).pitch; };
+    if (!(pitchOf(kgLo) < in.targetPitchPeriod && pitchOf(kgHi) > in.targetPitchPeriod))
+      throw ParameterError("arctic spar design: no KG in (0, " + std::to_string(kgMax) +
+                           ") m gives the pitch period " + std::to_string(in.targetPitchPeriod) +
+                           " s (pitch period at KG -> 0: " + std::to_string(pitchOf(kgLo)) +
+                           " s); change pitch-gyradius or the geometry");
+    const double kgNew = bisect(pitchOf, kgLo, kgHi, in.targetPitchPeriod, true);
+    auto surgeOf = [&](double x) { return surgePitchPeriods(d, kgNew, x).surge; };
+    const double kNew = bisect(surgeOf, 1.0, 1e12, in.targetSurgePeriod, false);
+    const bool done = std::abs(kgNew - kg) < 1e-9 * in.draft && std::abs(kNew - k) < 1e-9 * k;
+    kg = kgNew;
+    k = kNew;
+    if (done) break;
+  }
+  d.kg = kg;
+  d.zG = -in.draft + kg;
+  d.springStiffness = k;
+  d.pitchStiffness = pitchRestoring(d, d.zG);
+  d.gm = (d.centreOfBuoyancyZ + in.draft) + d.waterplaneInertia / d.displacedVolume - kg;
+  d.massProperties.mass = d.mass;
+  d.massProperties.centreOfGravity = {0, 0, d.zG};
+  const double i55 = d.mass * in.pitchRadiusOfGyration * in.pitchRadiusOfGyration;
+  d.massProperties.inertiaAboutCentreOfGravity =
+      Eigen::Vector3d(i55, i55, d.mass * in.yawRadiusOfGyration * in.yawRadiusOfGyration).asDiagonal();
+  // 6. predictions
+  d.heavePeriod = 2 * M_PI * std::sqrt((d.mass + d.addedMass(2, 2)) / d.hydrostaticStiffness(2, 2));
+  const SurgePitchPeriods sp = surgePitchPeriods(d, kg, k);
+  d.surgePeriod = sp.surge;
+  d.pitchPeriod = sp.pitch;
+  const Eigen::Matrix2d mm = surgePitchMass(d, d.zG);
+  d.pitchPeriodUncoupled = 2 * M_PI * std::sqrt(mm(1, 1) / (d.pitchStiffness + k * in.fairleadZ * in.fairleadZ));
+  // 7. yaw placeholder: the horizontal stiffness acting tangentially at the hull radius
+  d.yawStiffness = k * r * r;
+  d.yawPeriod = 2 * M_PI * std::sqrt(d.massProperties.inertiaAboutCentreOfGravity(2, 2) / d.yawStiffness);
+  return d;
+}
+
+std::string ArcticSparDesign::report() const {
+  std::ostringstream s;
+  s.precision(6);
+  const auto& in = inputs;
+  s << "Arctic Spar design calculation (docs/hydro.md)\n"
+    << "  geometry: D = " << in.hullDiameter << " m, draft = " << in.draft << " m, cone " << in.coneAngleDeg
+    << " deg from z = " << in.coneBottomZ << " to " << in.coneTopZ << " m (r = " << 0.5 * in.hullDiameter << " -> "
+    << coneTopRadius << " m), waterline r = " << waterlineRadius << " m, deck z = " << in.deckZ << " m\n"
+    << "  V = " << displacedVolume << " m^3, z_B = " << centreOfBuoyancyZ << " m, A_wp = " << waterplaneArea
+    << " m^2, I_wp = " << waterplaneInertia << " m^4\n"
+    << "  mooring vertical load F_v = " << in.mooringVerticalLoad << " N -> mass = rho V - F_v/g = " << mass << " kg\n"
+    << "  added mass (strip theory): A11 = " << addedMass(0, 0) << " kg, A15 = " << addedMass(0, 4)
+    << " kg m, A55 = " << addedMass(4, 4) << " kg m^2, A33 = " << addedMass(2, 2) << " kg\n"
+    << "  pitch r_gyr = " << in.pitchRadiusOfGyration << " m (about CG) -> KG = " << kg << " m (zG = " << zG
+    << " m), GM = " << gm << " m, C55 = " << pitchStiffness << " N m/rad\n"
+    << "  stand-in mooring: k = " << springStiffness << " N/m at z = " << in.fairleadZ
+    << " m; yaw r_gyr = " << in.yawRadiusOfGyration << " m, k_yaw = " << yawStiffness << " N m/rad\n"
+    << "  linear periods: heave " << heavePeriod << " s (paper 24.7), pitch " << pitchPeriod << " s (target "
+    << in.targetPitchPeriod << "; uncoupled about the reference " << pitchPeriodUncoupled << "), surge " << surgePeriod
+    << " s (target " << in.targetSurgePeriod << "), yaw " << yawPeriod << " s\n";
+  return s.str();
+}
+
+}  // namespace icebond::scenes

@@ -1,0 +1,236 @@
+#include "scenes/free_decay_scene.h"
+
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "bullet_ext/hull_body.h"
+#include "bullet_ext/ice_world.h"
+#include "hydro/morison_drag.h"
+#include "hydro/radiation_memory.h"
+#include "hydro/simple_loads.h"
+#include "hydro/wamit_reader.h"
+#include "scenes/output.h"
+#include "scenes/scene_common.h"
+
+namespace icebond::scenes {
+
+namespace {
+const char* kDofNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+// Jang & Kim 2021, Table 2 (sway and roll by symmetry)
+const double kPaperPeriod[6] = {272.3, 272.3, 24.7, 39.0, 39.0, 0.0};
+}  // namespace
+
+int dofIndex(const std::string& name) {
+  for (int k = 0; k < 6; ++k)
+    if (name == kDofNames[k]) return k;
+  throw ParameterError("parameter 'dof' = '" + name + "' is not one of surge, sway, heave, roll, pitch, yaw");
+}
+
+const char* dofName(int dof) { return dof >= 0 && dof < 6 ? kDofNames[dof] : "?"; }
+
+FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath, std::ostream* log, bool quiet) {
+  requireRange("dof index", s.dof, 0, true, 5, true);
+  requireRange("offset", s.offset, -50.0, true, 50.0, true);
+  requireRange("dt", s.timeStep, 1e-5, true, 1.0, true);
+  requireRange("sample-interval", s.sampleInterval, s.timeStep, true, 100.0, true);
+  requireRange("duration", s.duration, 0.0, true, 1e6, true);
+  FreeDecayResult r;
+  r.design = designArcticSpar(s.spar);
+  const ArcticSparDesign& d = r.design;
+  const hydro::WaterProperties& water = s.spar.water;
+  const double predicted[6] = {d.surgePeriod, d.surgePeriod, d.heavePeriod, d.pitchPeriod, d.pitchPeriod, d.yawPeriod};
+  r.predictedPeriod = predicted[s.dof];
+  r.paperPeriod = kPaperPeriod[s.dof];
+  r.duration = s.duration > 0 ? s.duration : 8.0 * r.predictedPeriod;
+
+  btx::IceWorldConfig wc;
+  wc.timeStep = s.timeStep;
+  wc.particles.gravity = Eigen::Vector3d(0, 0, -water.gravity);
+  btx::IceWorld world(wc);
+  const ice::Material steel = ice::defaultSteel();
+  btx::HullBodyDef def;
+  def.profile = d.profile;
+  def.mass = d.massProperties;
+  def.addedMassInfinite = d.addedMass;
+  def.iceMaterial = &steel;
+  if (s.singleDof) def.locks = hydro::DofLocks::freeOnly({s.dof});
+  def.initialPosition(s.dof) = s.dof < 3 ? s.offset : s.offset * M_PI / 180.0;
+
+  // hydrodynamic coefficients: WAMIT files or the strip-theory estimate of the design
+  std::optional<hydro::WamitRadiation> wamit;
+  hydro::Matrix6d stiffness = d.hydrostaticStiffness;
+  if (!s.wamitRoot.empty()) {
+    hydro::WamitScaling sc;
+    sc.density = water.density;
+    sc.gravity = water.gravity;
+    sc.length = s.wamitLength;
+    wamit = hydro::readWamitRadiation(s.wamitRoot + ".1", sc);
+    if (!wamit->hasInfinite) throw ParameterError("parameter 'wamit': " + s.wamitRoot + ".1 has no PER = 0 (A_inf) rows");
+    def.addedMassInfinite = wamit->addedMassInfinite;
+    stiffness = hydro::readWamitHydrostatics(s.wamitRoot + ".hst", sc);
+  }
+  btx::HullBody& hull = btx::HullBody::create(world, def);
+  if (s.nonlinearHydrostatics) {
+    hull.addLoad(std::make_unique<hydro::NonlinearBuoyancy>(d.profile, water));
+  } else {
+    hydro::Vector6d f0 = hydro::Vector6d::Zero();
+    f0(2) = water.density * water.gravity * d.displacedVolume;
+    hull.addLoad(std::make_unique<hydro::LinearHydrostatics>(stiffness, f0));
+  }
+  if (wamit) {
+    hull.addLoad(std::make_unique<hydro::RadiationMemory>(hydro::RetardationFunction::fromDamping(
+        wamit->frequencies, wamit->damping, s.radiationSampleInterval, s.radiationMemory)));
+  }
+  hydro::MorisonOptions mo;
+  mo.waterDensity = water.density;
+  mo.dragCoefficient = s.dragCoefficient;
+  mo.keelDragCoefficient = s.keelDragCoefficient;
+  hull.addLoad(std::make_unique<hydro::MorisonDrag>(d.profile, mo));
+  // mooring stand-in: vertical pull and horizontal spring at the fairlead level, yaw spring
+  const Eigen::Vector3d fairlead(0, 0, s.spar.fairleadZ);
+  hull.addLoad(std::make_unique<hydro::ConstantForce>(Eigen::Vector3d(0, 0, -s.spar.mooringVerticalLoad), fairlead,
+                                                      "mooring-vertical-load"));
+  hydro::LinearSpringOptions so;
+  const double k = s.springStiffness > 0 ? s.springStiffness : d.springStiffness;
+  so.stiffness = {k, k, 0};
+  so.pointInHull = fairlead;
+  so.yawStiffness = s.yawStiffness > 0 ? s.yawStiffness : d.yawStiffness;
+  hull.addLoad(std::make_unique<hydro::LinearSpring>(so));
+
+  std::vector<std::string> cols = {"time_s", "surge_m", "sway_m", "heave_m", "roll_deg", "pitch_deg", "yaw_deg"};
+  for (auto& c : hull.loadColumns()) cols.push_back(c);
+  std::optional<CsvWriter> csv;
+  if (!csvPath.empty()) csv.emplace(csvPath, cols);
+  std::vector<double> times, signal, row;
+  row.reserve(cols.size());
+  const double toOut = s.dof < 3 ? 1.0 : 180.0 / M_PI;
+  auto sample = [&](btx::IceWorld&) {
+    const hydro::HullState& st = hull.state();
+    row.clear();
+    row.push_back(st.time);
+    for (int i = 0; i < 6; ++i) row.push_back(i < 3 ? st.position(i) : st.position(i) * 180.0 / M_PI);
+    hull.loadValues(row);
+    if (csv) csv->row(row);
+    times.push_back(st.time);
+    signal.push_back(st.position(s.dof) * toOut);
+  };
+  Parameters none;
+  RunContext ctx{none, {}, 0, 0, quiet, log};
+  runSampled(world, r.duration, s.sampleInterval, ctx, "free-decay", sample);
+  r.samples = long(times.size());
+  r.estimate = hydro::estimateDecay(times, signal, 0.0);
+  return r;
+}
+
+namespace {
+
+void declareFreeDecay(Parameters& p) {
+  const ArcticSparInputs a;
+  const FreeDecaySetup f;
+  p.text("dof", "heave", "degree of freedom given the initial offset", {"surge", "sway", "heave", "roll", "pitch", "yaw"});
+  p.real("offset", f.offset, "m or deg", "initial offset in that DOF (m for surge/sway/heave, deg for roll/pitch/yaw)",
+         -50.0, 50.0);
+  p.real("duration", f.duration, "s", "simulated time (0: 8 predicted periods of the DOF)", 0.0, 1e6);
+  p.real("dt", f.timeStep, "s", "hull integration step", 1e-5, 1.0);
+  p.real("sample-interval", f.sampleInterval, "s", "output and analysis sampling interval", 1e-5, 100.0);
+  p.text("hydrostatics", "linear", "linear restoring matrix, or exact submerged volume at the pose",
+         {"linear", "nonlinear"});
+  p.text("free-dofs", "all", "all six DOFs free, or only the offset DOF", {"all", "single"});
+  p.real("drag-coefficient", f.dragCoefficient, "-", "Morison drag coefficient of the hull strips", 0.0, 10.0);
+  p.real("keel-drag-coefficient", f.keelDragCoefficient, "-", "axial drag coefficient of the keel disc", 0.0, 20.0);
+  p.real("spring-stiffness", 0.0, "N/m", "stand-in mooring horizontal stiffness at the fairlead (0: designed for surge-period)",
+         0.0, 1e10);
+  p.real("yaw-stiffness", 0.0, "N m/rad", "stand-in mooring yaw stiffness (0: designed, k R^2)", 0.0, 1e14);
+  p.text("wamit", "", "WAMIT root path: ROOT.1 (A_inf, B for radiation memory) and ROOT.hst replace strip theory");
+  p.positive("wamit-ulen", f.wamitLength, "m", "WAMIT length scale ULEN");
+  p.real("radiation-sample-interval", f.radiationSampleInterval, "s", "radiation memory sampling interval", 1e-4, 10.0);
+  p.real("radiation-memory", f.radiationMemory, "s", "radiation memory length", 0.1, 1e4);
+  // the spar design inputs (DESIGN.md section 6)
+  p.real("draft", a.draft, "m", "keel depth below still water", 1.0, 319.0);
+  p.real("hull-diameter", a.hullDiameter, "m", "lower cylinder diameter", 1.0, 500.0);
+  p.real("cone-angle", a.coneAngleDeg, "deg", "ice cone surface angle from the horizontal", 5.0, 85.0);
+  p.real("mooring-vertical-load", a.mooringVerticalLoad, "N", "mooring pull on the hull at rest (downwards)", 0.0, 1e10);
+  p.real("fairlead-z", a.fairleadZ, "m", "fairlead level", -319.0, 0.0);
+  p.real("pitch-gyradius", a.pitchRadiusOfGyration, "m", "pitch/roll radius of gyration about the CG", 1.0, 500.0);
+  p.real("yaw-gyradius", a.yawRadiusOfGyration, "m", "yaw radius of gyration", 1.0, 500.0);
+  p.real("surge-period", a.targetSurgePeriod, "s", "design target surge period (sets the spring)", 10.0, 5000.0);
+  p.real("pitch-period", a.targetPitchPeriod, "s", "design target pitch period (sets KG)", 5.0, 500.0);
+  p.real("added-mass-coefficient", a.addedMass.transverseCoefficient, "-", "strip-theory Ca", 0.0, 10.0);
+  p.real("keel-added-mass-coefficient", a.addedMass.keelDiscCoefficient, "-", "multiplier on the keel disc A33 = rho D^3/3",
+         0.0, 10.0);
+  p.real("water-density", a.water.density, "kg/m^3", "sea water density", 1.0, 2000.0);
+  p.real("gravity", a.water.gravity, "m/s^2", "gravitational acceleration", 0.1, 100.0);
+}
+
+int runFreeDecayScene(const RunContext& ctx) {
+  const Parameters& p = ctx.params;
+  FreeDecaySetup s;
+  s.dof = dofIndex(p.getText("dof"));
+  s.offset = p.getReal("offset");
+  s.duration = p.getReal("duration");
+  s.timeStep = p.getReal("dt");
+  s.sampleInterval = p.getReal("sample-interval");
+  s.nonlinearHydrostatics = p.getText("hydrostatics") == "nonlinear";
+  s.singleDof = p.getText("free-dofs") == "single";
+  s.dragCoefficient = p.getReal("drag-coefficient");
+  s.keelDragCoefficient = p.getReal("keel-drag-coefficient");
+  s.springStiffness = p.getReal("spring-stiffness");
+  s.yawStiffness = p.getReal("yaw-stiffness");
+  s.wamitRoot = p.getText("wamit");
+  s.wamitLength = p.getReal("wamit-ulen");
+  s.radiationSampleInterval = p.getReal("radiation-sample-interval");
+  s.radiationMemory = p.getReal("radiation-memory");
+  s.spar.draft = p.getReal("draft");
+  s.spar.hullDiameter = p.getReal("hull-diameter");
+  s.spar.coneAngleDeg = p.getReal("cone-angle");
+  s.spar.mooringVerticalLoad = p.getReal("mooring-vertical-load");
+  s.spar.fairleadZ = p.getReal("fairlead-z");
+  s.spar.pitchRadiusOfGyration = p.getReal("pitch-gyradius");
+  s.spar.yawRadiusOfGyration = p.getReal("yaw-gyradius");
+  s.spar.targetSurgePeriod = p.getReal("surge-period");
+  s.spar.targetPitchPeriod = p.getReal("pitch-period");
+  s.spar.addedMass.transverseCoefficient = p.getReal("added-mass-coefficient");
+  s.spar.addedMass.keelDiscCoefficient = p.getReal("keel-added-mass-coefficient");
+  s.spar.water.density = p.getReal("water-density");
+  s.spar.water.gravity = p.getReal("gravity");
+  const FreeDecayResult r = runFreeDecay(s, (ctx.outDir / "timeseries.csv").string(), ctx.log, ctx.quiet);
+  const char* name = dofName(s.dof);
+  SummaryWriter sum(ctx.outDir / "summary.ini", "IceBond free-decay scene results (Arctic Spar)");
+  sum.add("dof", std::string(name));
+  sum.add("offset", s.offset, s.dof < 3 ? "m" : "deg");
+  sum.add("period_s", r.estimate.valid() ? r.estimate.period : 0.0, "mean up-crossing interval (0: fewer than 2 crossings)");
+  sum.add("damping_ratio", r.estimate.dampingRatio, "log decrement of successive positive peaks");
+  sum.add("crossings", double(r.estimate.crossings));
+  sum.add("predicted_period_s", r.predictedPeriod, "linear design model (arctic_spar.h)");
+  if (r.paperPeriod > 0) {
+    sum.add("paper_period_s", r.paperPeriod, "Jang & Kim 2021, Table 2");
+    sum.add("difference_from_paper", r.estimate.valid() ? r.estimate.period / r.paperPeriod - 1.0 : 0.0, "relative");
+  }
+  sum.add("duration_s", r.duration);
+  sum.add("mass_kg", r.design.mass);
+  sum.add("kg_m", r.design.kg, "CG above the keel");
+  sum.add("spring_stiffness_N_per_m", r.design.springStiffness);
+  if (ctx.log) {
+    *ctx.log << r.design.report();
+    *ctx.log << "free-decay " << name << " (offset " << s.offset << (s.dof < 3 ? " m" : " deg") << ", "
+             << (s.nonlinearHydrostatics ? "nonlinear" : "linear") << " hydrostatics): period " << r.estimate.period
+             << " s, damping ratio " << r.estimate.dampingRatio << " | linear prediction " << r.predictedPeriod << " s";
+    if (r.paperPeriod > 0)
+      *ctx.log << " | paper (Table 2) " << r.paperPeriod << " s, difference "
+               << 100.0 * (r.estimate.period / r.paperPeriod - 1.0) << " %";
+    *ctx.log << "\nwrote " << (ctx.outDir / "timeseries.csv").string() << ", summary.ini, scene.ini\n";
+  }
+  if (!r.estimate.valid()) {
+    if (ctx.log) *ctx.log << "warning: fewer than 2 up-crossings: run longer (duration) to estimate the period\n";
+  }
+  return 0;
+}
+
+const SceneRegistrar kFreeDecay(SceneDefinition{"free-decay",
+                                                "Arctic Spar free decay in one DOF: natural period and damping vs the paper",
+                                                declareFreeDecay, runFreeDecayScene});
+
+}  // namespace
+}  // namespace icebond::scenes

@@ -1,0 +1,53 @@
+#pragma once
+// Scene `free-decay`: the reference Arctic Spar (scenes/arctic_spar.h) released from an offset in one
+// DOF, its motion recorded and its natural period and damping ratio estimated
+// (hydro/decay_analysis.h), printed next to the paper's Table 2 (Jang & Kim 2021):
+//   icebond run free-decay --set dof=heave --set offset=2 --out DIR
+// writes DIR/timeseries.csv (time_s, surge_m, sway_m, heave_m, roll_deg, pitch_deg, yaw_deg, load
+// columns) and DIR/summary.ini (period_s, damping_ratio, ...). The mooring is the linear stand-in
+// spring of the design until the mooring system is wired in.
+#include <ostream>
+#include <string>
+
+#include "hydro/decay_analysis.h"
+#include "scenes/arctic_spar.h"
+
+namespace icebond::scenes {
+
+struct FreeDecaySetup {
+  ArcticSparInputs spar;
+  int dof = 2;                          // 0..5 surge..yaw
+  double offset = 2.0;                  // initial offset [m] (surge, sway, heave) or [deg] (roll, pitch, yaw)
+  double duration = 0.0;                // [s]; 0: 8 predicted periods of the DOF
+  double timeStep = 0.01;               // hull integration step [s]
+  double sampleInterval = 0.1;          // CSV and analysis sampling [s]
+  bool nonlinearHydrostatics = false;   // exact submerged volume instead of the linear matrix
+  bool singleDof = false;               // lock every other DOF
+  double dragCoefficient = 1.0;         // Morison Cd of the hull strips [-]
+  double keelDragCoefficient = 0.0;     // axial Cd of the keel disc [-]
+  double springStiffness = 0.0;         // [N/m]; 0: from the design (surge period)
+  double yawStiffness = 0.0;            // [N m/rad]; 0: from the design
+  std::string wamitRoot;                // ROOT.1 / ROOT.hst instead of strip theory (empty: none)
+  double wamitLength = 1.0;             // WAMIT ULEN [m]
+  double radiationSampleInterval = 0.05;  // [s]
+  double radiationMemory = 60.0;          // [s]
+};
+
+struct FreeDecayResult {
+  ArcticSparDesign design;
+  hydro::DecayEstimate estimate;
+  double predictedPeriod = 0.0;  // linear design prediction for the DOF [s]
+  double paperPeriod = 0.0;      // Table 2 (0: not given for this DOF) [s]
+  double duration = 0.0;         // simulated [s]
+  long samples = 0;
+};
+
+// Runs the free decay; csvPath empty: no CSV.
+FreeDecayResult runFreeDecay(const FreeDecaySetup& setup, const std::string& csvPath = "", std::ostream* log = nullptr,
+                             bool quiet = true);
+
+// "surge".."yaw" -> 0..5 (ParameterError naming 'dof' otherwise).
+int dofIndex(const std::string& name);
+const char* dofName(int dof);
+
+}  // namespace icebond::scenes

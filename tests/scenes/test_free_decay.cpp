@@ -1,0 +1,153 @@
+// Scene `free-decay` and the Arctic Spar design calculation: the spar's heave and pitch free-decay
+// periods against Jang & Kim 2021 Table 2 (24.7 s, 39.0 s; 3 %), the heave period against a closed
+// form computed here from the DESIGN.md geometry (0.5 %), the CLI outputs, and bad input.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "scenes/arctic_spar.h"
+#include "ice/validation.h"
+#include "scenes/free_decay_scene.h"
+
+namespace fs = std::filesystem;
+using namespace icebond::scenes;
+
+namespace {
+
+struct CliResult {
+  int code;
+  std::string output;
+};
+CliResult cli(const std::string& args) {
+  const std::string cmd = std::string(ICEBOND_CLI_PATH) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int status = pipe ? pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("icebond_free_decay_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  return p;
+}
+
+std::map<std::string, std::string> readIni(const fs::path& file) {
+  std::map<std::string, std::string> kv;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto eq = line.find('=');
+    if (eq != std::string::npos) kv[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  return kv;
+}
+
+// Heave period of the DESIGN.md section 6 spar from closed forms: cylinder R = 18 m from -204 to -3 m,
+// 40 deg cone above; m = rho V - F_v / g; A33 = rho D^3 / 3; C33 = rho g pi r_wl^2.
+double closedFormHeavePeriod() {
+  const double rho = 1025.0, g = 9.80665, fv = 2.45e7;
+  const double k = 1.0 / std::tan(40.0 * M_PI / 180.0), rw = 18.0 + 3.0 * k;
+  const double v = M_PI * 18.0 * 18.0 * 201.0 + M_PI * 3.0 / 3.0 * (18.0 * 18.0 + 18.0 * rw + rw * rw);
+  const double m = rho * v - fv / g;
+  return 2 * M_PI * std::sqrt((m + rho * 36.0 * 36.0 * 36.0 / 3.0) / (rho * g * M_PI * rw * rw));
+}
+
+}  // namespace
+
+TEST(FreeDecayArcticSparDesign, HitsTargetsAndFloatsAtItsDraft) {
+  const ArcticSparDesign d = designArcticSpar();
+  EXPECT_NEAR(d.surgePeriod, 272.3, 1e-6 * 272.3);
+  EXPECT_NEAR(d.pitchPeriod, 39.0, 1e-6 * 39.0);
+  // floats: rho g V = m g + F_v
+  EXPECT_NEAR(1025.0 * 9.80665 * d.displacedVolume, d.mass * 9.80665 + 2.45e7, 1e-9 * d.mass * 9.80665);
+  EXPECT_NEAR(d.heavePeriod, closedFormHeavePeriod(), 1e-6 * d.heavePeriod);
+  // DESIGN.md section 6 expects m ~ 2.11e8 kg and KG ~ 84 m
+  EXPECT_NEAR(d.mass, 2.11e8, 0.01e8);
+  EXPECT_NEAR(d.kg, 84.0, 2.0);
+  EXPECT_GT(d.gm, 0.0);
+}
+
+TEST(FreeDecayArcticSparDesign, RejectsImpossibleTargets) {
+  ArcticSparInputs in;
+  in.targetPitchPeriod = 5.0;  // shorter than any KG allows
+  EXPECT_THROW(designArcticSpar(in), icebond::ParameterError);
+  in = ArcticSparInputs{};
+  in.draft = -3;
+  try {
+    designArcticSpar(in);
+    FAIL();
+  } catch (const icebond::ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("'draft'"), std::string::npos) << e.what();
+  }
+}
+
+// The scene result: heave (2 m) and pitch (2 deg) free-decay periods of the reference spar through
+// the CLI, against Table 2 within 3 %; heave also within 0.5 % of the closed form above.
+TEST(FreeDecayScene, HeaveAndPitchPeriodsMatchThePaper) {
+  struct Case {
+    const char* dof;
+    double paper;
+  };
+  for (const Case c : {Case{"heave", 24.7}, Case{"pitch", 39.0}}) {
+    const fs::path out = tempDir(c.dof);
+    const CliResult r = cli(std::string("run free-decay --set dof=") + c.dof + " --set offset=2 --set duration=" +
+                            std::to_string(5 * c.paper) + " --out " + out.string() + " -q");
+    ASSERT_EQ(r.code, 0) << r.output;
+    auto kv = readIni(out / "summary.ini");
+    ASSERT_TRUE(kv.count("period_s")) << r.output;
+    ASSERT_TRUE(kv.count("damping_ratio"));
+    const double period = std::stod(kv["period_s"]);
+    RecordProperty(std::string(c.dof) + "_period_s", kv["period_s"]);
+    EXPECT_NEAR(period, c.paper, 0.03 * c.paper) << c.dof;
+    if (std::string(c.dof) == "heave") {
+      EXPECT_NEAR(period, closedFormHeavePeriod(), 0.005 * period);
+    }
+    EXPECT_NE(r.output.find("paper (Table 2)"), std::string::npos) << r.output;
+    std::ifstream csv(out / "timeseries.csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("time_s,surge_m,sway_m,heave_m,roll_deg,pitch_deg,yaw_deg", 0), 0u) << header;
+    fs::remove_all(out);
+  }
+}
+
+// Nonlinear buoyancy, heave only: the 2 m offset moves the waterline along the cone, so the period
+// differs a little from the linear one (measured +0.3 %) but stays within 1 %; quadratic keel drag
+// gives a positive damping ratio.
+TEST(FreeDecayScene, NonlinearHeaveAndKeelDrag) {
+  FreeDecaySetup s;
+  s.dof = 2;
+  s.offset = 2.0;
+  s.duration = 125.0;
+  s.nonlinearHydrostatics = true;
+  s.singleDof = true;
+  s.keelDragCoefficient = 1.0;
+  const FreeDecayResult r = runFreeDecay(s);
+  ASSERT_TRUE(r.estimate.valid());
+  EXPECT_NEAR(r.estimate.period, r.predictedPeriod, 0.01 * r.predictedPeriod);
+  EXPECT_GT(r.estimate.dampingRatio, 1e-4);
+  EXPECT_LT(r.estimate.dampingRatio, 0.05);
+}
+
+TEST(FreeDecayScene, BadInputNamesTheParameter) {
+  const fs::path out = tempDir("bad");
+  CliResult r = cli("run free-decay --set dof=wobble --out " + out.string() + " -q");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("dof"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("wobble"), std::string::npos) << r.output;
+  r = cli("run free-decay --set offset=80 --out " + out.string() + " -q");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("offset"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("50"), std::string::npos) << r.output;
+  fs::remove_all(out);
+}
