@@ -9,6 +9,12 @@
 
 namespace icebond::ice {
 
+namespace {
+// Below this many intact bonds the loops run on one thread: a parallel region costs more than the
+// work (and on an oversubscribed machine, much more).
+constexpr long kParallelBonds = 4096;
+}  // namespace
+
 BondSystem::BondSystem(BondSystemConfig config) : m_config(std::move(config)) {
   m_criterion = m_config.criterion ? m_config.criterion : std::make_shared<BeamStressCriterion>(m_config.normalStress);
   m_beam = dynamic_cast<const BeamStressCriterion*>(m_criterion.get());
@@ -65,7 +71,7 @@ void BondSystem::addForces(ParticleSystem& system, double dt) {
 
   // pass 1: every intact bond, state and loads into the bond arrays
   std::size_t flagged = 0;
-#pragma omp parallel for schedule(static) reduction(+ : flagged)
+#pragma omp parallel for schedule(static) reduction(+ : flagged) if (na >= kParallelBonds)
   for (long a = 0; a < na; ++a) {
     const std::uint32_t b = m_active[a];
     const std::uint32_t i = B.first[b], j = B.second[b];
@@ -109,7 +115,7 @@ void BondSystem::addForces(ParticleSystem& system, double dt) {
 
   // pass 2: gather per particle in bond-index order
   const long np = long(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (np >= kParallelBonds / 4)
   for (long p = 0; p < np; ++p) {
     const std::uint32_t begin = m_bondStart[p], end = m_bondStart[p + 1];
     if (begin == end) continue;

@@ -1,0 +1,236 @@
+// Bonded clusters (ice/bond_system.h): stiffness through the particle system, objectivity under
+// rigid motion, the hand-over of a broken pair to Hertz–Mindlin contact, determinism across thread
+// counts, and a bonded cantilever against Euler–Bernoulli.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <memory>
+
+#ifdef ICEBOND_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+#include "ice/bond_system.h"
+#include "ice/hertz_mindlin.h"
+#include "ice/ice_sheet.h"
+#include "ice/particle_system.h"
+
+using namespace icebond::ice;
+
+#ifdef ICEBOND_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+namespace {
+// These systems have at most a few hundred particles: one thread inside each test (a parallel region
+// costs more than the work, and far more on a shared, oversubscribed machine). Restored afterwards.
+struct OneThread {
+#ifdef ICEBOND_HAVE_OPENMP
+  int previous = omp_get_max_threads();
+  OneThread() { omp_set_num_threads(1); }
+  ~OneThread() { omp_set_num_threads(previous); }
+#endif
+};
+}  // namespace
+
+namespace {
+
+ParticleSystemConfig dry() {
+  ParticleSystemConfig c;
+  c.gravity = Eigen::Vector3d::Zero();
+  return c;
+}
+
+double maxNorm(const std::vector<Eigen::Vector3d>& v) {
+  double m = 0;
+  for (const auto& x : v) m = std::max(m, x.norm());
+  return m;
+}
+
+// Sets a rigid motion: positions x0 about c0, moved by V t and rotated by w t.
+void setRigid(ParticleStore& st, const std::vector<Eigen::Vector3d>& x0, const Eigen::Vector3d& c0,
+              const Eigen::Vector3d& v, const Eigen::Vector3d& w, double t) {
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(w.norm() * t, w.normalized()).toRotationMatrix();
+  const Eigen::Vector3d c = c0 + v * t;
+  for (std::size_t p = 0; p < x0.size(); ++p) {
+    st.position[p] = c + r * (x0[p] - c0);
+    st.velocity[p] = v + w.cross(st.position[p] - c);
+    st.angularVelocity[p] = w;
+  }
+}
+
+}  // namespace
+
+TEST(BondSystem, StiffnessThroughTheParticleSystemEqualsKnA) {
+  const OneThread oneThread;
+  ParticleSystem ps(dry());
+  auto bonds = std::make_shared<BondSystem>();
+  const double r = 0.38;
+  ps.addParticle({0, 0, 0}, r);
+  ps.addParticle({2 * r, 0, 0}, r);
+  bonds->addBond(ps, 0, 1, bonds->addType(BondType{}));
+  ps.addInteraction(bonds);
+  const double delta = 2e-6;
+  ps.store().position[1].x() += delta;  // stretch
+  ps.computeForces(1e-5);
+  const BondType t;
+  const double knA = t.youngsModulus / (2 * r) * M_PI * r * r;
+  EXPECT_NEAR(-ps.store().force[1].x() / delta, knA, 1e-8 * knA);  // pulls j back
+  EXPECT_NEAR(ps.store().force[0].x() / delta, knA, 1e-8 * knA);
+  EXPECT_EQ(ps.activeContactCount(), 0u);  // bonded pair: no contact force
+}
+
+TEST(BondSystem, RigidMotionKeepsEveryBondAndZeroForce) {
+  const OneThread oneThread;
+  ParticleSystem ps(dry());
+  auto bonds = std::make_shared<BondSystem>();
+  IceSheetSpec spec;
+  spec.thickness = 2.0;
+  spec.layers = 3;
+  spec.perRow = 3;
+  spec.rows = 3;
+  spec.floating = false;
+  const IceSheetInfo info = buildIceSheet(ps, *bonds, spec);
+  ps.addInteraction(bonds);
+  ASSERT_GT(info.bondCount, 40u);
+  auto& st = ps.store();
+  for (auto& f : st.flags) f = kParticleFixed;
+  const std::vector<Eigen::Vector3d> x0 = st.position;
+  Eigen::Vector3d c0 = Eigen::Vector3d::Zero();
+  for (const auto& x : x0) c0 += x / double(x0.size());
+  const Eigen::Vector3d v(1.0, -2.0, 0.5), w = Eigen::Vector3d(0.3, 0.5, -0.8).normalized() * 1.0;  // [m/s], [rad/s]
+  const double dt = 1e-3;
+  const long steps = 2500;  // 2.5 rad: well past a quarter turn
+  const BondType t;
+  const double breakForce = t.tensileStrength * M_PI * 0.38 * 0.38;  // ~2e5 N
+  double worstF = 0, worstT = 0;
+  for (long s = 1; s <= steps; ++s) {
+    setRigid(st, x0, c0, v, w, s * dt);
+    ps.computeForces(dt);
+    ps.commit(s * dt);
+    worstF = std::max(worstF, maxNorm(st.force));
+    worstT = std::max(worstT, maxNorm(st.torque));
+  }
+  EXPECT_EQ(bonds->intactCount(), info.bondCount);
+  EXPECT_EQ(bonds->brokenCount(), 0u);
+  // round-off of |x| ~ 5 m times kn A ~ 2.5e9 N/m is ~1e-5 N; the bar is 1e-9 of the break force
+  EXPECT_LT(worstF, 1e-9 * breakForce) << "max |F| " << worstF << " N";
+  EXPECT_LT(worstT, 1e-9 * breakForce * 0.38) << "max |T| " << worstT << " N m";
+}
+
+TEST(BondSystem, StoredShearAndBendingRotateWithARigidBody) {
+  const OneThread oneThread;
+  ParticleSystem ps(dry());
+  auto bonds = std::make_shared<BondSystem>();
+  const double r = 0.38;
+  ps.addParticle({0, 0, 0}, r);
+  ps.addParticle({2 * r, 0, 0}, r);
+  bonds->addBond(ps, 0, 1, bonds->addType(BondType{}));
+  ps.addInteraction(bonds);
+  auto& st = ps.store();
+  for (auto& f : st.flags) f = kParticleFixed;
+  BondStore& b = bonds->bonds();
+  const Eigen::Vector3d fs0(0, 2e4, -1e4), mb0(0, 3e3, 4e3);
+  b.shearForce[0] = fs0;
+  b.bendMoment[0] = mb0;
+  b.twistMoment[0] = 1.5e3;
+  const std::vector<Eigen::Vector3d> x0 = st.position;
+  const Eigen::Vector3d c0(r, 0, 0), w = Eigen::Vector3d(0.2, -0.7, 0.4).normalized() * 2.0;
+  const double dt = 1e-3;
+  const long steps = 1000;  // 2 rad
+  for (long s = 1; s <= steps; ++s) {
+    setRigid(st, x0, c0, Eigen::Vector3d(0.3, 0, 0), w, s * dt);
+    ps.computeForces(dt);
+  }
+  const Eigen::Matrix3d rot = Eigen::AngleAxisd(w.norm() * steps * dt, w.normalized()).toRotationMatrix();
+  EXPECT_LT((b.shearForce[0] - rot * fs0).norm(), 1e-9 * fs0.norm());
+  EXPECT_LT((b.bendMoment[0] - rot * mb0).norm(), 1e-9 * mb0.norm());
+  EXPECT_NEAR(b.twistMoment[0], 1.5e3, 1e-9 * 1.5e3);
+  EXPECT_LT(std::abs(b.normalForce[0]), 1e-3);
+}
+
+TEST(BondSystem, BrokenPairIsAHertzMindlinContactWithoutAttraction) {
+  const OneThread oneThread;
+  ParticleSystemConfig cfg = dry();
+  ParticleSystem ps(cfg);
+  auto bonds = std::make_shared<BondSystem>();
+  const double r = 0.38;
+  ps.addParticle({0, 0, 0}, r);
+  ps.addParticle({2 * r, 0, 0}, r);
+  BondType t;
+  t.tensileStrength = 0.3e6;
+  bonds->addBond(ps, 0, 1, bonds->addType(t));
+  ps.addInteraction(bonds);
+  auto& st = ps.store();
+  for (auto& f : st.flags) f = kParticleFixed;
+  // pull apart until the bond breaks
+  const double dt = 1e-5;
+  double time = 0;
+  for (int s = 0; s < 100000 && bonds->brokenCount() == 0; ++s) {
+    st.position[1].x() += 1e-7;
+    ps.computeForces(dt);
+    time += dt;
+    ps.commit(time);
+  }
+  ASSERT_EQ(bonds->brokenCount(), 1u);
+  EXPECT_FALSE(ps.exclusions().contains(0, 1));
+  // apart (still stretched, then far): no force at all
+  for (double gap : {1e-6, 1e-4, 1e-2, 0.1}) {
+    st.position[1] = Eigen::Vector3d(2 * r + gap, 0, 0);
+    st.velocity[1] = Eigen::Vector3d(-0.01, 0, 0);  // approaching: a bond would not matter, a contact is absent
+    ps.computeForces(dt);
+    EXPECT_EQ(st.force[1].norm(), 0.0) << "gap " << gap;
+    EXPECT_EQ(st.force[0].norm(), 0.0) << "gap " << gap;
+  }
+  // pressed together at rest: the Hertz force (4/3) Y* sqrt(R*) delta^1.5, repulsive
+  const Material ice = defaultIce();
+  const double effY = ice.youngsModulus / (2 * (1 - ice.poissonRatio * ice.poissonRatio));
+  for (double overlap : {1e-5, 1e-4, 1e-3}) {
+    st.position[1] = Eigen::Vector3d(2 * r - overlap, 0, 0);
+    st.velocity[1].setZero();
+    ps.requestNeighborRebuild();  // fresh tangential history
+    ps.computeForces(dt);
+    const double hertz = 4.0 / 3.0 * effY * std::sqrt(0.5 * r) * std::pow(overlap, 1.5);
+    EXPECT_NEAR(st.force[1].x(), hertz, 1e-10 * hertz) << "overlap " << overlap;
+    EXPECT_NEAR(st.force[0].x(), -hertz, 1e-10 * hertz);
+    EXPECT_EQ(ps.activeContactCount(), 1u);
+  }
+  // separating after the break: damping must not pull (clamped at zero)
+  st.position[1] = Eigen::Vector3d(2 * r - 1e-6, 0, 0);
+  st.velocity[1] = Eigen::Vector3d(5.0, 0, 0);
+  ps.computeForces(dt);
+  EXPECT_GE(st.force[1].x(), 0.0);
+}
+
+TEST(BondSystem, SameResultForOneAndTwoThreads) {
+#ifdef ICEBOND_HAVE_OPENMP
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    ParticleSystemConfig cfg;
+    cfg.water.enabled = true;
+    ParticleSystem ps(cfg);
+    auto bonds = std::make_shared<BondSystem>();
+    IceSheetSpec spec;
+    spec.perRow = 8;
+    spec.rows = 4;
+    spec.bond.tensileStrength = 0.05e6;  // weak: some bonds break under the initial imbalance
+    spec.bond.dampingRatio = 0.1;
+    buildIceSheet(ps, *bonds, spec);
+    ps.addInteraction(bonds);
+    ps.store().velocity[0] = Eigen::Vector3d(0, 0, -2.0);
+    for (int s = 0; s < 400; ++s) {
+      ps.computeForces(5e-5);
+      ps.integrate(5e-5);
+      ps.commit((s + 1) * 5e-5);
+    }
+    return std::make_pair(ps.stateHash(), bonds->brokenCount());
+  };
+  const auto one = run(1), two = run(2);
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(one.first, two.first);
+  EXPECT_EQ(one.second, two.second);
+#else
+  GTEST_SKIP() << "built without OpenMP";
+#endif
+}
