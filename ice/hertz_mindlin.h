@@ -15,6 +15,7 @@ struct HertzPairMaterial {
   double effectiveShear = 0.0;  // G* [Pa]
   double beta = 0.0;            // damping ratio ln(e)-type, <= 0 [-]
   double friction = 0.0;        // mu [-]
+  double shearToNormalStiffnessRoot = 0.0;  // sqrt(St/Sn) = sqrt(4 G*/Y*) [-]
 };
 
 // Combines two materials; e and mu are those of the pair (here: the mean of the two, which
@@ -28,6 +29,7 @@ inline HertzPairMaterial combineMaterials(const Material& a, const Material& b, 
                             2 * (2 - b.poissonRatio) * (1 + b.poissonRatio) / b.youngsModulus);
   p.beta = dampingRatioFromRestitution(pairRestitution, model);
   p.friction = pairFriction;
+  p.shearToNormalStiffnessRoot = std::sqrt(4.0 * p.effectiveShear / p.effectiveYoung);
   return p;
 }
 
@@ -44,7 +46,7 @@ struct ContactOutput {
 //   relativeVelocity   velocity of i's contact point minus j's [m/s]
 //   spring             accumulated tangential displacement [m] (in/out), kept in the tangent plane
 //   effectiveRadius    R* [m], effectiveMass m* [kg], dt [s]
-inline ContactOutput hertzMindlinContact(const HertzPairMaterial& pm, double effectiveRadius,
+[[gnu::always_inline]] inline ContactOutput hertzMindlinContact(const HertzPairMaterial& pm, double effectiveRadius,
                                          double effectiveMass, double overlap, const Eigen::Vector3d& normal,
                                          const Eigen::Vector3d& relativeVelocity, Eigen::Vector3d& spring,
                                          double dt) {
@@ -56,7 +58,8 @@ inline ContactOutput hertzMindlinContact(const HertzPairMaterial& pm, double eff
   const double kt = st;
   constexpr double kDampFactor = 1.8257418583505538;  // 2 sqrt(5/6)
   const double gammaN = -kDampFactor * pm.beta * std::sqrt(sn * effectiveMass);
-  const double gammaT = -kDampFactor * pm.beta * std::sqrt(st * effectiveMass);
+  // sqrt(St m*) = sqrt(Sn m*) sqrt(St/Sn), and St/Sn = 4 G*/Y* is a constant of the pair
+  const double gammaT = gammaN * pm.shearToNormalStiffnessRoot;
 
   // normal: Fn = kn delta + gamma_n d(delta)/dt, repulsive only
   const double vn = relativeVelocity.dot(normal);  // > 0 when separating
@@ -67,18 +70,21 @@ inline ContactOutput hertzMindlinContact(const HertzPairMaterial& pm, double eff
 
   // tangential: rotate the old spring into the current tangent plane, keeping its length
   const Eigen::Vector3d vt = relativeVelocity - vn * normal;
-  const double oldLength = spring.norm();
-  spring -= spring.dot(normal) * normal;
-  const double newLength = spring.norm();
-  if (newLength > 0.0) spring *= oldLength / newLength;
+  const double oldLength2 = spring.squaredNorm();
+  if (oldLength2 > 0.0) {
+    const double along = spring.dot(normal);
+    spring -= along * normal;
+    const double newLength2 = oldLength2 - along * along;
+    if (newLength2 > 0.0 && along != 0.0) spring *= std::sqrt(oldLength2 / newLength2);
+  }
   spring += vt * dt;
 
   Eigen::Vector3d ft = -kt * spring - gammaT * vt;
   const double ftMax = pm.friction * fn;
-  const double ftNorm = ft.norm();
-  if (ftNorm > ftMax) {
+  const double ftNorm2 = ft.squaredNorm();
+  if (ftNorm2 > ftMax * ftMax) {
     out.sliding = true;
-    ft *= (ftNorm > 0.0 ? ftMax / ftNorm : 0.0);
+    ft *= (ftNorm2 > 0.0 ? ftMax / std::sqrt(ftNorm2) : 0.0);
     // put the spring back on the Coulomb cone: -kt s - gamma_t vt = ft
     spring = kt > 0.0 ? Eigen::Vector3d(-(ft + gammaT * vt) / kt) : Eigen::Vector3d::Zero();
   }

@@ -1,6 +1,8 @@
 #include "ice/material.h"
 
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -64,6 +66,13 @@ double dampingRatioFromRestitution(double e, RestitutionModel model) {
   if (e >= 1.0) return 0.0;
   const double closed = std::log(e) / std::sqrt(std::log(e) * std::log(e) + M_PI * M_PI);
   if (model == RestitutionModel::LinearSpringClosedForm) return closed;
+  // the bisection integrates ~60 contact ODEs: remember results (set-up only, several material pairs)
+  static std::mutex cacheMutex;
+  static std::map<double, double> cache;
+  {
+    std::lock_guard<std::mutex> lock(cacheMutex);
+    if (auto it = cache.find(e); it != cache.end()) return it->second;
+  }
   // The Hertz rebound ratio falls monotonically with -beta: bisect on beta in (-1, 0).
   double lo = -1.0, hi = 0.0;  // e(lo) < e < e(hi) = 1
   while (hertzRestitutionFromDampingRatio(lo) > e) lo *= 2.0;
@@ -71,7 +80,10 @@ double dampingRatioFromRestitution(double e, RestitutionModel model) {
     const double mid = 0.5 * (lo + hi);
     (hertzRestitutionFromDampingRatio(mid) > e ? hi : lo) = mid;
   }
-  return 0.5 * (lo + hi);
+  const double beta = 0.5 * (lo + hi);
+  std::lock_guard<std::mutex> lock(cacheMutex);
+  cache[e] = beta;
+  return beta;
 }
 
 }  // namespace icebond::ice

@@ -75,6 +75,9 @@ void ParticleSystem::prepare() {
     m_neighbors.setSkin(m_config.skin);
   }
   m_exclusions.resize(m_store.size());
+  // periodic separations assume wrapped positions
+  if (m_config.periodic.any())
+    for (auto& x : m_store.position) m_config.periodic.wrap(x);
   m_prepared = true;
 }
 

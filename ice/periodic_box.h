@@ -15,10 +15,19 @@ struct PeriodicBox {
   double lengthX() const { return upper.x() - lower.x(); }
   double lengthY() const { return upper.y() - lower.y(); }
 
-  // Shortest periodic image of a separation vector.
+  // Shortest periodic image of a separation vector between two wrapped positions (|d| < 1.5 L:
+  // one conditional shift suffices, no division in the pair loop).
   Eigen::Vector3d minimumImage(Eigen::Vector3d d) const {
-    if (periodicX) d.x() -= lengthX() * std::nearbyint(d.x() / lengthX());
-    if (periodicY) d.y() -= lengthY() * std::nearbyint(d.y() / lengthY());
+    if (periodicX) {
+      const double l = lengthX();
+      if (d.x() > 0.5 * l) d.x() -= l;
+      else if (d.x() < -0.5 * l) d.x() += l;
+    }
+    if (periodicY) {
+      const double l = lengthY();
+      if (d.y() > 0.5 * l) d.y() -= l;
+      else if (d.y() < -0.5 * l) d.y() += l;
+    }
     return d;
   }
 
