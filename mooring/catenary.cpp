@@ -98,6 +98,16 @@ CatenarySolution solveCatenary(const CatenaryLine& line, double x, double z) {
       << shortest << ", inf)";
     throw ParameterError(s.str());
   }
+  // with the anchor on the seabed the line must be able to lie straight: grounded part along the
+  // span, suspended part at least as long as the height; otherwise it would pile up slack (H = 0)
+  if (line.anchorOnSeabed && L >= x + z) {
+    std::ostringstream s;
+    s.precision(10);
+    s << "parameter 'unstretchedLength [m]' = " << L << " is out of range: the line is too long to hang as a "
+      << "catenary from an anchor on the seabed (horizontal span " << x << " m + height " << z
+      << " m); allowed (" << shortest << ", " << x + z << ")";
+    throw ParameterError(s.str());
+  }
   // initial guess (Peyrot & Goulois 1979)
   double lambda;
   if (L <= chord)

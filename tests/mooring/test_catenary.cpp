@@ -112,4 +112,38 @@ TEST(MooringCatenary, BadInputNamesTheParameter) {
     EXPECT_NE(m.find("too short"), std::string::npos) << m;
   }
   EXPECT_THROW(solveCatenary(line, 80.0, -5.0), icebond::ParameterError);  // fairlead below the anchor
+  try {
+    solveCatenary(line, 30.0, 45.0);  // 100 m of chain cannot hang over 30 m + 45 m
+    FAIL() << "too-long line accepted";
+  } catch (const icebond::ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("too long"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MooringCatenary, SolverConvergesOverTheWholeRangeOfGeometries) {
+  // slack to taut, shallow to steep, stiff and soft lines: every solve reproduces its spans
+  int solved = 0;
+  for (double ea : {1e6, 1e8, 1e11}) {
+    for (double friction : {0.0, 0.5}) {
+      CatenaryLine line;
+      line.unstretchedLength = 100.0;
+      line.submergedWeightPerLength = 370.0;
+      line.axialStiffness = ea;
+      line.seabedFrictionCoefficient = friction;
+      for (double x = 2.0; x <= 110.0; x += 4.0) {
+        for (double z = 2.0; z <= 104.0; z += 6.0) {
+          if (std::hypot(x, z) > 1.09 * line.unstretchedLength) continue;  // too short
+          if (x + z < 1.002 * line.unstretchedLength) continue;             // too long: piles up slack
+          SCOPED_TRACE("EA " + std::to_string(ea) + " x " + std::to_string(x) + " z " + std::to_string(z));
+          const CatenarySolution s = solveCatenary(line, x, z);
+          const Eigen::Vector2d spans = catenarySpans(line, s.horizontalForce, s.verticalForce);
+          ASSERT_NEAR(spans(0), x, 1e-8 * 100);
+          ASSERT_NEAR(spans(1), z, 1e-8 * 100);
+          ASSERT_GT(s.horizontalForce, 0.0);
+          ++solved;
+        }
+      }
+    }
+  }
+  EXPECT_GT(solved, 1000);
 }

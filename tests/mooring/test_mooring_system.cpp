@@ -215,3 +215,41 @@ TEST(MooringSystem, DynamicWrenchAtAPitchedOffsetPoseMatchesTheCatenary) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(dynamic(i), statics(i), 0.005 * forceScale) << "force " << i;
   for (int i = 3; i < 6; ++i) EXPECT_NEAR(dynamic(i), statics(i), 0.005 * momentScale) << "moment " << i;
 }
+
+TEST(MooringSystem, Oc3HywindStiffnessMatchesThePublishedLinearisedValues) {
+  // OC3-Hywind mooring (Jonkman 2010, "Definition of the Floating System for Phase IV of OC3",
+  // NREL/TP-500-47535, section 5): 3 lines 120 deg apart, line 1 at 180 deg, depth 320 m, fairleads
+  // r = 5.2 m at z = -70 m, anchors at r = 853.87 m, L = 902.2 m, 77.7066 kg/m (0.09 m diameter,
+  // submerged 698.094 N/m), EA = 384,243,000 N; its Eq. 5-3 linearised stiffness about the rest
+  // position (without the extra yaw spring of the delta connection): K11 = 41,180 N/m,
+  // K33 = 11,940 N/m, K15 = -2,821,000 N/rad, K55 = 311,100,000 N m/rad, K66 = 11,560,000 N m/rad.
+  MooringSystemConfig c;
+  c.environment.waterDepth = 320.0;
+  c.environment.gravity = 9.80665;
+  c.model = MooringModel::QuasiStaticCatenary;
+  LineProperties p;
+  p.name = "OC3 chain";
+  p.diameter = 0.09;
+  p.massPerLength = 77.7066;
+  p.axialStiffness = 384.243e6;
+  for (int i = 0; i < 3; ++i) {
+    const double a = M_PI + 2 * M_PI * i / 3;
+    MooringLineDefinition l;
+    l.properties = p;
+    l.unstretchedLength = 902.2;
+    l.fairlead = Eigen::Vector3d(5.2 * std::cos(a), 5.2 * std::sin(a), -70.0);
+    l.anchor = Eigen::Vector3d(853.87 * std::cos(a), 853.87 * std::sin(a), -320.0);
+    c.lines.push_back(l);
+  }
+  MooringSystem system(c);
+  EXPECT_NEAR(p.submergedWeightPerLength(1025.0, 9.80665), 698.094, 0.01);
+  const Matrix6d k = system.stiffness(Eigen::Isometry3d::Identity());
+  std::printf("OC3-Hywind: K11 %.0f (41180) K33 %.0f (11940) K15 %.4g (-2.821e6) K55 %.4g (3.111e8) K66 %.4g (1.156e7)\n",
+              k(0, 0), k(2, 2), k(0, 4), k(4, 4), k(5, 5));
+  EXPECT_NEAR(k(0, 0), 41180.0, 0.005 * 41180.0);
+  EXPECT_NEAR(k(1, 1), 41180.0, 0.005 * 41180.0);
+  EXPECT_NEAR(k(2, 2), 11940.0, 0.005 * 11940.0);
+  EXPECT_NEAR(k(0, 4), -2.821e6, 0.005 * 2.821e6);
+  EXPECT_NEAR(k(4, 4), 3.111e8, 0.005 * 3.111e8);
+  EXPECT_NEAR(k(5, 5), 1.156e7, 0.005 * 1.156e7);
+}
