@@ -6,12 +6,13 @@
 #include <cmath>
 
 #include "bullet_ext/bullet_eigen.h"
+#include "bullet_ext/cone_frustum_shape.h"
 #include "ice/validation.h"
 
 namespace icebond::btx {
 
 HullShape::HullShape(const hydro::HullProfile& profile, int segments) : btCompoundShape(false) {
-  requireRange("hull circle segments", segments, 8, true, 4096, true);
+  if (segments != 0) requireRange("hull circle segments", segments, 8, true, 4096, true);
   const auto& st = profile.stations();
   // polygon vertex radius that makes the mean of inscribed and circumscribed radii equal to r
   const double vertexScale = 2.0 / (1.0 + std::cos(M_PI / segments));
@@ -23,6 +24,10 @@ HullShape::HullShape(const hydro::HullProfile& profile, int segments) : btCompou
     if (r0 == r1) {
       local.setOrigin(btVector3(0, 0, 0.5 * (z0 + z1)));
       child = std::make_unique<btCylinderShapeZ>(btVector3(r0, r0, 0.5 * (z1 - z0)));
+    } else if (segments == 0) {
+      // exact frustum (analytic sphere distance in shape_contact.cpp)
+      local.setOrigin(btVector3(0, 0, 0.5 * (z0 + z1)));
+      child = std::make_unique<ConeFrustumShape>(r0, r1, 0.5 * (z1 - z0));
     } else {
       auto hull = std::make_unique<btConvexHullShape>();
       // Bullet inflates the hull by its margin along the surface normal: offset the cone line inwards

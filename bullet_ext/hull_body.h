@@ -1,7 +1,8 @@
 #pragma once
 // The floating hull as seen by Bullet and by IceWorld (DESIGN.md sections 1, 3 and 4):
 //  - collision: a btCompoundShape built from the axisymmetric (z, r) profile, one child per segment
-//    (btCylinderShapeZ for cylinders, btConvexHullShape of two fine circles for cone frustums);
+//    (btCylinderShapeZ for cylinders; for cone frustums the exact ConeFrustumShape, or on request a
+//    btConvexHullShape of two fine circles);
 //  - dynamics: a kinematic btRigidBody marked externally integrated. Each internal step, in phase 7,
 //    HullBody sums its HullLoads (hydrostatics, radiation, drag, mooring, constant forces) and the ice
 //    contact wrench (moved to the reference point); in phase 8 it integrates the 6-DOF equation with
@@ -31,11 +32,10 @@ struct HullBodyDef {
   hydro::DofLocks locks;                                        // held DOFs
   hydro::Vector6d initialPosition = hydro::Vector6d::Zero();    // [m, rad] surge..yaw
   const ice::Material* iceMaterial = nullptr;                   // hull material for ice contact (null: none)
-  int circleSegments = 128;                                     // polygon resolution of cone frustums
+  int circleSegments = 0;  // cone frustums: 0 = exact ConeFrustumShape, else a convex hull of two N-gons
 };
 
-// Compound collision shape of the profile (hull frame). Children are owned by the returned compound's
-// HullShapeOwner (see makeHullShape below); keep it alive as long as the compound.
+// Compound collision shape of the profile (hull frame); it owns its children.
 class HullShape : public btCompoundShape {
  public:
   HullShape(const hydro::HullProfile& profile, int circleSegments);
@@ -84,9 +84,9 @@ class HullBody final : public StepParticipant {
   IceWorld* m_world = nullptr;
   hydro::HullDynamics m_dynamics;
   std::vector<std::unique_ptr<hydro::HullLoad>> m_loads;
-  hydro::HullState m_start;                                 // state at the start of the step
-  hydro::Vector6d m_loadWrench = hydro::Vector6d::Zero();   // sum of HullLoads [N, N m]
-  hydro::Vector6d m_iceWrench = hydro::Vector6d::Zero();    // ice, about the reference point [N, N m]
+  hydro::HullState m_start;                                // state at the start of the step
+  hydro::Vector6d m_loadWrench = hydro::Vector6d::Zero();  // sum of HullLoads [N, N m]
+  hydro::Vector6d m_iceWrench = hydro::Vector6d::Zero();   // ice, about the reference point [N, N m]
 };
 
 }  // namespace icebond::btx

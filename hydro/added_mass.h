@@ -19,6 +19,7 @@ struct StripTheoryOptions {
 };
 
 // A_inf estimate about the reference point (0,0,0 at rest; water plane z = 0), SI units.
-Matrix6d stripTheoryAddedMass(const HullProfile& profile, double waterDensity, const StripTheoryOptions& options = {});
+Matrix6d stripTheoryAddedMass(const HullProfile& profile, double waterDensity,
+                              const StripTheoryOptions& options = {});
 
 }  // namespace icebond::hydro

@@ -6,7 +6,8 @@
 
 namespace icebond::hydro {
 
-DecayEstimate estimateDecay(const std::vector<double>& t, const std::vector<double>& x, double eq, int maxCycles) {
+DecayEstimate estimateDecay(const std::vector<double>& t, const std::vector<double>& x, double eq,
+                            int maxCycles) {
   if (t.size() != x.size()) throw ParameterError("decay analysis: time and signal lengths differ");
   DecayEstimate e;
   std::vector<double> up;
@@ -21,8 +22,10 @@ DecayEstimate estimateDecay(const std::vector<double>& t, const std::vector<doub
     }
     // positive half-cycle peaks (between an up-crossing and the next down-crossing)
     if (b > 0) {
-      if (!inPositive) inPositive = true, peak = b;
-      else peak = std::max(peak, b);
+      if (!inPositive)
+        inPositive = true, peak = b;
+      else
+        peak = std::max(peak, b);
     } else if (inPositive) {
       inPositive = false;
       peaks.push_back(peak);

@@ -18,7 +18,7 @@ struct DecayEstimate {
 
 // time [s] and signal (any unit) of equal length; equilibrium in the signal's unit; only the first
 // maxCycles cycles are used (the early, large-amplitude part of the record).
-DecayEstimate estimateDecay(const std::vector<double>& time, const std::vector<double>& signal, double equilibrium,
-                            int maxCycles = 10);
+DecayEstimate estimateDecay(const std::vector<double>& time, const std::vector<double>& signal,
+                            double equilibrium, int maxCycles = 10);
 
 }  // namespace icebond::hydro

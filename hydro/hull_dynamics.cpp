@@ -3,8 +3,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <string>
 #include <cmath>
+#include <string>
 
 #include "ice/validation.h"
 
@@ -36,8 +36,9 @@ void HullMassProperties::validate() const {
     throw ParameterError("hull inertia about the centre of gravity must be finite and symmetric");
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(i);
   if (es.eigenvalues().minCoeff() <= 0)
-    throw ParameterError("hull inertia about the centre of gravity must be positive definite (smallest eigenvalue " +
-                         std::to_string(es.eigenvalues().minCoeff()) + " kg m^2)");
+    throw ParameterError(
+        "hull inertia about the centre of gravity must be positive definite (smallest eigenvalue " +
+        std::to_string(es.eigenvalues().minCoeff()) + " kg m^2)");
 }
 
 DofLocks DofLocks::freeOnly(std::initializer_list<int> dofs) {
@@ -62,7 +63,8 @@ Eigen::Vector3d eulerAngles(const Eigen::Matrix3d& r) {
 }
 
 Eigen::Matrix3d rotationFromEuler(const Eigen::Vector3d& a) {
-  return (Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(a.y(), Eigen::Vector3d::UnitY()) *
+  return (Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(a.y(), Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(a.x(), Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
@@ -74,7 +76,8 @@ HullDynamics::HullDynamics(const HullMassProperties& mass, const Matrix6d& added
   if (!addedMassInfinite.allFinite()) throw ParameterError("added mass A_inf is not finite");
   m_bodyMass = m_mass.rigidBodyMatrix() + m_addedMass;
   Eigen::SelfAdjointEigenSolver<Matrix6d> es(0.5 * (m_bodyMass + m_bodyMass.transpose()));
-  if (es.eigenvalues().minCoeff() <= 0) throw ParameterError("hull mass M_rb + A_inf is not positive definite");
+  if (es.eigenvalues().minCoeff() <= 0)
+    throw ParameterError("hull mass M_rb + A_inf is not positive definite");
   updateDerived();
 }
 
@@ -128,7 +131,8 @@ void HullDynamics::step(const Vector6d& external, double dt) {
   const Eigen::Vector3d rg = r * m_mass.centreOfGravity;
   const Eigen::Vector3d omega = m_state.velocity.tail<3>();
   const Eigen::Matrix3d s = skew(m_mass.centreOfGravity);
-  const Eigen::Matrix3d inertiaRef = r * (m_mass.inertiaAboutCentreOfGravity - m_mass.mass * s * s) * r.transpose();
+  const Eigen::Matrix3d inertiaRef =
+      r * (m_mass.inertiaAboutCentreOfGravity - m_mass.mass * s * s) * r.transpose();
   Vector6d bias;
   bias << m_mass.mass * omega.cross(omega.cross(rg)), omega.cross(inertiaRef * omega);
   Vector6d f = external + weightWrench() - bias;

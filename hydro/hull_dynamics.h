@@ -18,8 +18,8 @@
 namespace icebond::hydro {
 
 struct HullMassProperties {
-  double mass = 0.0;                                                 // m [kg]
-  Eigen::Vector3d centreOfGravity = Eigen::Vector3d::Zero();         // r_G from the reference point, hull frame [m]
+  double mass = 0.0;                                          // m [kg]
+  Eigen::Vector3d centreOfGravity = Eigen::Vector3d::Zero();  // r_G from the reference point, hull frame [m]
   Eigen::Matrix3d inertiaAboutCentreOfGravity = Eigen::Matrix3d::Zero();  // I_G, hull axes [kg m^2]
   // M_rb about the reference point in hull axes [kg, kg m, kg m^2]
   Matrix6d rigidBodyMatrix() const;
@@ -39,8 +39,8 @@ Eigen::Matrix3d rotationFromEuler(const Eigen::Vector3d& rollPitchYaw);
 
 class HullDynamics {
  public:
-  HullDynamics(const HullMassProperties& mass, const Matrix6d& addedMassInfinite, const Eigen::Vector3d& gravity,
-               DofLocks locks = {});
+  HullDynamics(const HullMassProperties& mass, const Matrix6d& addedMassInfinite,
+               const Eigen::Vector3d& gravity, DofLocks locks = {});
 
   // Generalized position [m, rad] (angles as roll, pitch, yaw); velocity set to zero.
   void setPosition(const Vector6d& position, double time = 0.0);
@@ -62,8 +62,8 @@ class HullDynamics {
   void updateDerived();
 
   HullMassProperties m_mass;
-  Matrix6d m_bodyMass;   // M_rb + A_inf, hull axes
-  Matrix6d m_addedMass;  // A_inf, hull axes
+  Matrix6d m_bodyMass;        // M_rb + A_inf, hull axes
+  Matrix6d m_addedMass;       // A_inf, hull axes
   Eigen::Vector3d m_gravity;  // [m/s^2]
   DofLocks m_locks;
   HullState m_state;

@@ -11,14 +11,16 @@ namespace icebond::hydro {
 
 HullProfile::HullProfile(std::vector<ProfileStation> stations) : m_stations(std::move(stations)) {
   if (m_stations.size() < 2)
-    throw ParameterError("hull profile: needs at least 2 (z, r) stations, got " + std::to_string(m_stations.size()));
+    throw ParameterError("hull profile: needs at least 2 (z, r) stations, got " +
+                         std::to_string(m_stations.size()));
   for (std::size_t i = 0; i < m_stations.size(); ++i) {
     requirePositive("hull profile station " + std::to_string(i) + " radius", m_stations[i].radius);
     if (!std::isfinite(m_stations[i].z))
       throw ParameterError("hull profile station " + std::to_string(i) + " z is not finite");
     if (i > 0 && !(m_stations[i].z > m_stations[i - 1].z))
       throw ParameterError("hull profile: station z must increase strictly (station " + std::to_string(i) +
-                           " z = " + std::to_string(m_stations[i].z) + " <= " + std::to_string(m_stations[i - 1].z) + ")");
+                           " z = " + std::to_string(m_stations[i].z) +
+                           " <= " + std::to_string(m_stations[i - 1].z) + ")");
   }
 }
 

@@ -28,7 +28,7 @@ struct UprightDisplacement {
 
 // Submerged part at a pose.
 struct SubmergedVolume {
-  double volume = 0.0;                               // [m^3]
+  double volume = 0.0;                                 // [m^3]
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // centre of buoyancy, world [m]
 };
 
@@ -47,8 +47,8 @@ class HullProfile {
   const std::vector<ProfileStation>& stations() const { return m_stations; }
   double bottom() const { return m_stations.front().z; }  // keel [m]
   double top() const { return m_stations.back().z; }      // [m]
-  double radiusAt(double z) const;                          // 0 outside [bottom, top] [m]
-  double maxRadius() const;                                 // [m]
+  double radiusAt(double z) const;                        // 0 outside [bottom, top] [m]
+  double maxRadius() const;                               // [m]
 
   // Upright integrals below body level zw (zw = 0: still water at rest).
   UprightDisplacement uprightBelow(double zw = 0.0) const;

@@ -35,8 +35,10 @@ Vector6d MorisonDrag::wrench(const HullState& state) {
     const double z0 = ref.z() + axis.z() * s.zLow, z1 = ref.z() + axis.z() * s.zHigh;
     double lo = s.zLow, hi = s.zHigh;
     if (z0 >= 0 && z1 >= 0) continue;
-    if (z1 > 0) hi = s.zLow + (s.zHigh - s.zLow) * (-z0) / (z1 - z0);
-    else if (z0 > 0) lo = s.zLow + (s.zHigh - s.zLow) * (z0) / (z0 - z1);
+    if (z1 > 0)
+      hi = s.zLow + (s.zHigh - s.zLow) * (-z0) / (z1 - z0);
+    else if (z0 > 0)
+      lo = s.zLow + (s.zHigh - s.zLow) * (z0) / (z0 - z1);
     const double length = hi - lo;
     if (length <= 0) continue;
     const Eigen::Vector3d arm = axis * (0.5 * (lo + hi));

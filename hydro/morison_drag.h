@@ -13,11 +13,11 @@
 namespace icebond::hydro {
 
 struct MorisonOptions {
-  double waterDensity = 1025.0;                         // rho [kg/m^3]
-  double dragCoefficient = 1.0;                         // Cd normal to the axis [-]
-  double keelDragCoefficient = 0.0;                     // Cd of the keel disc, axial [-]
-  Eigen::Vector3d current = Eigen::Vector3d::Zero();    // uniform current, world [m/s]
-  double stripLength = 2.0;                             // longest strip [m]
+  double waterDensity = 1025.0;                       // rho [kg/m^3]
+  double dragCoefficient = 1.0;                       // Cd normal to the axis [-]
+  double keelDragCoefficient = 0.0;                   // Cd of the keel disc, axial [-]
+  Eigen::Vector3d current = Eigen::Vector3d::Zero();  // uniform current, world [m/s]
+  double stripLength = 2.0;                           // longest strip [m]
   double zTop = 0.0;  // strips are built up to this hull-frame level plus headroom for heave [m]
   void validate() const;
 };

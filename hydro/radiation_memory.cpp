@@ -9,15 +9,18 @@
 namespace icebond::hydro {
 
 double retardationValue(const std::vector<double>& omegaIn, const std::vector<double>& bIn, double t) {
-  if (omegaIn.size() != bIn.size()) throw ParameterError("retardation: frequency and damping tables differ in length");
+  if (omegaIn.size() != bIn.size())
+    throw ParameterError("retardation: frequency and damping tables differ in length");
   // B taken as piecewise linear through (0, 0) (when absent) and the table
   auto segment = [t](double w0, double b0, double w1, double b1) {
     const double h = w1 - w0;
     if (h <= 0) return 0.0;
     if (std::abs(t) * h < 1e-3) {
       // short segment or small t: 4-point Gauss (integrand smooth)
-      static const double x[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
-      static const double w[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+      static const double x[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
+                                  0.8611363115940526};
+      static const double w[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
+                                  0.3478548451374538};
       double s = 0.0;
       for (int q = 0; q < 4; ++q) {
         const double u = 0.5 * (1 + x[q]);
@@ -33,7 +36,8 @@ double retardationValue(const std::vector<double>& omegaIn, const std::vector<do
   };
   double sum = 0.0;
   if (!omegaIn.empty() && omegaIn.front() > 0) sum += segment(0.0, 0.0, omegaIn.front(), bIn.front());
-  for (std::size_t k = 1; k < omegaIn.size(); ++k) sum += segment(omegaIn[k - 1], bIn[k - 1], omegaIn[k], bIn[k]);
+  for (std::size_t k = 1; k < omegaIn.size(); ++k)
+    sum += segment(omegaIn[k - 1], bIn[k - 1], omegaIn[k], bIn[k]);
   return 2.0 / M_PI * sum;
 }
 
@@ -44,14 +48,15 @@ RetardationFunction::RetardationFunction(double sampleInterval, std::vector<Matr
 }
 
 RetardationFunction RetardationFunction::fromDamping(const std::vector<double>& omega,
-                                                     const std::vector<Matrix6d>& damping, double sampleInterval,
-                                                     double duration) {
+                                                     const std::vector<Matrix6d>& damping,
+                                                     double sampleInterval, double duration) {
   requireRange("radiation-sample-interval", sampleInterval, 0.0, false, 10.0, true);
   requireRange("radiation-memory", duration, sampleInterval, true, 1e4, true);
   if (omega.size() != damping.size() || omega.empty())
     throw ParameterError("retardation function: need matching, non-empty frequency and damping tables");
   for (std::size_t k = 1; k < omega.size(); ++k)
-    if (!(omega[k] > omega[k - 1])) throw ParameterError("retardation function: frequencies must ascend strictly");
+    if (!(omega[k] > omega[k - 1]))
+      throw ParameterError("retardation function: frequencies must ascend strictly");
   const std::size_t n = std::size_t(std::floor(duration / sampleInterval + 1e-9)) + 1;
   std::vector<Matrix6d> k(n, Matrix6d::Zero());
   std::vector<double> b(omega.size());
@@ -90,7 +95,8 @@ Matrix6d RetardationFunction::addedMassMinusInfinite(double omega) const {
 RadiationMemory::RadiationMemory(RetardationFunction kernel) : m_kernel(std::move(kernel)) {
   if (m_kernel.size() < 2) throw ParameterError("radiation memory: empty retardation function");
   double peak = 0.0;
-  for (std::size_t k = 0; k < m_kernel.size(); ++k) peak = std::max(peak, m_kernel.sample(k).cwiseAbs().maxCoeff());
+  for (std::size_t k = 0; k < m_kernel.size(); ++k)
+    peak = std::max(peak, m_kernel.sample(k).cwiseAbs().maxCoeff());
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) {
       double m = 0.0;

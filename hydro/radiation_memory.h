@@ -25,21 +25,22 @@ class RetardationFunction {
  public:
   RetardationFunction() = default;
   // From the tabulated 6x6 B(omega) (e.g. WAMIT .1). sampleInterval and duration in [s].
-  static RetardationFunction fromDamping(const std::vector<double>& omega, const std::vector<Matrix6d>& damping,
-                                         double sampleInterval, double duration);
+  static RetardationFunction fromDamping(const std::vector<double>& omega,
+                                         const std::vector<Matrix6d>& damping, double sampleInterval,
+                                         double duration);
   // Directly from samples K(k dt), k = 0..n-1 (tests, state-space experiments).
   RetardationFunction(double sampleInterval, std::vector<Matrix6d> samples);
 
-  double sampleInterval() const { return m_interval; }             // [s]
+  double sampleInterval() const { return m_interval; }  // [s]
   std::size_t size() const { return m_samples.size(); }
   const Matrix6d& sample(std::size_t k) const { return m_samples[k]; }  // K(k dt) [N/m ...]
   // Frequency-domain coefficients the truncated kernel reproduces (Ogilvie), by trapezoid over the samples.
-  Matrix6d damping(double omega) const;                  // B(omega)
-  Matrix6d addedMassMinusInfinite(double omega) const;   // A(omega) - A_inf
+  Matrix6d damping(double omega) const;                 // B(omega)
+  Matrix6d addedMassMinusInfinite(double omega) const;  // A(omega) - A_inf
 
  private:
-  double m_interval = 0.0;           // [s]
-  std::vector<Matrix6d> m_samples;   // K at t = k interval
+  double m_interval = 0.0;          // [s]
+  std::vector<Matrix6d> m_samples;  // K at t = k interval
 };
 
 class RadiationMemory final : public HullLoad {
@@ -48,7 +49,9 @@ class RadiationMemory final : public HullLoad {
   std::string name() const override { return "radiation-memory"; }
   Vector6d wrench(const HullState& state) override;
   void advance(const HullState& start, const HullState& end, double dt) override;
-  std::vector<std::string> columns() const override { return {"radiation_Fx_N", "radiation_Fz_N", "radiation_My_Nm"}; }
+  std::vector<std::string> columns() const override {
+    return {"radiation_Fx_N", "radiation_Fz_N", "radiation_My_Nm"};
+  }
   std::vector<double> values() const override { return {m_force(0), m_force(2), m_force(4)}; }
   const RetardationFunction& kernel() const { return m_kernel; }
   long samplesTaken() const { return m_samplesTaken; }
@@ -61,8 +64,8 @@ class RadiationMemory final : public HullLoad {
   std::vector<Vector6d> m_history;           // ring buffer of velocity samples [m/s, rad/s], newest at m_head
   std::size_t m_head = 0;
   long m_samplesTaken = 0;
-  double m_lastSampleTime = 0.0;             // [s]
-  Vector6d m_force = Vector6d::Zero();       // at the last sample [N, N m]
+  double m_lastSampleTime = 0.0;                // [s]
+  Vector6d m_force = Vector6d::Zero();          // at the last sample [N, N m]
   Vector6d m_previousForce = Vector6d::Zero();  // one sample earlier [N, N m]
   Vector6d m_lastWrench = Vector6d::Zero();
 };

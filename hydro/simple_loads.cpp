@@ -4,9 +4,11 @@
 
 namespace icebond::hydro {
 
-ConstantForce::ConstantForce(const Eigen::Vector3d& force, const Eigen::Vector3d& pointInHull, std::string label)
+ConstantForce::ConstantForce(const Eigen::Vector3d& force, const Eigen::Vector3d& pointInHull,
+                             std::string label)
     : m_force(force), m_point(pointInHull), m_label(std::move(label)) {
-  if (!force.allFinite() || !pointInHull.allFinite()) throw ParameterError("constant force: non-finite force or point");
+  if (!force.allFinite() || !pointInHull.allFinite())
+    throw ParameterError("constant force: non-finite force or point");
 }
 
 Vector6d ConstantForce::wrench(const HullState& state) {
@@ -17,7 +19,8 @@ Vector6d ConstantForce::wrench(const HullState& state) {
 }
 
 void LinearSpringOptions::validate() const {
-  for (int k = 0; k < 3; ++k) requireNonNegative("spring stiffness " + std::string(1, "xyz"[k]), stiffness(k));
+  for (int k = 0; k < 3; ++k)
+    requireNonNegative("spring stiffness " + std::string(1, "xyz"[k]), stiffness(k));
   requireNonNegative("yaw-stiffness", yawStiffness);
   if (!pointInHull.allFinite()) throw ParameterError("spring attachment point is not finite");
 }

@@ -132,7 +132,8 @@ Matrix6d readWamitHydrostatics(const std::filesystem::path& file, const WamitSca
   std::vector<std::string> tok;
   long rows = 0;
   while (r.next(tok)) {
-    if (tok.size() != 3) r.fail("expected 'I J Cbar' (3 fields), got " + std::to_string(tok.size()) + " fields");
+    if (tok.size() != 3)
+      r.fail("expected 'I J Cbar' (3 fields), got " + std::to_string(tok.size()) + " fields");
     const int i = r.index(tok[0], "I"), j = r.index(tok[1], "J");
     if (seen(i, j)) r.fail("duplicate entry for I " + tok[0] + ", J " + tok[1]);
     seen(i, j) = true;

@@ -5,8 +5,8 @@
 //                                     (those rows carry Abar only)
 //   .hst  I J Cbar_IJ                 hydrostatic restoring (buoyancy and waterplane only: no body weight)
 // Redimensionalisation with the WAMIT length scale L (ULEN), density rho and gravity g:
-//   A_ij = rho L^k Abar_ij, B_ij = rho omega L^k Bbar_ij, k = 3, 4, 5 for (trans,trans), (trans,rot), (rot,rot);
-//   C_ij = rho g L^k Cbar_ij, k = 2, 3, 4.
+//   A_ij = rho L^k Abar_ij, B_ij = rho omega L^k Bbar_ij, k = 3, 4, 5 for (trans,trans), (trans,rot),
+//   (rot,rot); C_ij = rho g L^k Cbar_ij, k = 2, 3, 4.
 // Lines may end in CRLF; blank lines are skipped; Fortran 'D' exponents are accepted. A malformed
 // line throws WamitFormatError naming the file and the line number.
 #include <filesystem>
@@ -31,9 +31,9 @@ struct WamitScaling {
 };
 
 struct WamitRadiation {
-  std::vector<double> frequencies;     // finite omega, ascending [rad/s]
-  std::vector<Matrix6d> addedMass;     // A(omega) per frequency [kg, kg m, kg m^2]
-  std::vector<Matrix6d> damping;       // B(omega) per frequency [kg/s, kg m/s, kg m^2/s]
+  std::vector<double> frequencies;                // finite omega, ascending [rad/s]
+  std::vector<Matrix6d> addedMass;                // A(omega) per frequency [kg, kg m, kg m^2]
+  std::vector<Matrix6d> damping;                  // B(omega) per frequency [kg/s, kg m/s, kg m^2/s]
   Matrix6d addedMassZero = Matrix6d::Zero();      // A(0) [SI]
   Matrix6d addedMassInfinite = Matrix6d::Zero();  // A(inf) [SI]
   bool hasZero = false, hasInfinite = false;

@@ -31,14 +31,15 @@ Eigen::Matrix2d surgePitchMass(const ArcticSparDesign& d, double zG) {
   const double m = d.mass;
   const double i55 = m * (d.inputs.pitchRadiusOfGyration * d.inputs.pitchRadiusOfGyration + zG * zG);
   Eigen::Matrix2d mm;
-  mm << m + d.addedMass(0, 0), m * zG + d.addedMass(0, 4), m * zG + d.addedMass(0, 4), i55 + d.addedMass(4, 4);
+  mm << m + d.addedMass(0, 0), m * zG + d.addedMass(0, 4), m * zG + d.addedMass(0, 4),
+      i55 + d.addedMass(4, 4);
   return mm;
 }
 
 double pitchRestoring(const ArcticSparDesign& d, double zG) {
   const double rg = d.inputs.water.density * d.inputs.water.gravity;
-  return rg * (d.waterplaneInertia + d.displacedVolume * d.centreOfBuoyancyZ) - d.mass * d.inputs.water.gravity * zG -
-         d.inputs.fairleadZ * d.inputs.mooringVerticalLoad;
+  return rg * (d.waterplaneInertia + d.displacedVolume * d.centreOfBuoyancyZ) -
+         d.mass * d.inputs.water.gravity * zG - d.inputs.fairleadZ * d.inputs.mooringVerticalLoad;
 }
 
 template <class F>
@@ -46,8 +47,10 @@ double bisect(F f, double lo, double hi, double target, bool increasing) {
   for (int k = 0; k < 200; ++k) {
     const double mid = 0.5 * (lo + hi);
     const bool above = f(mid) > target;
-    if (above == increasing) hi = mid;
-    else lo = mid;
+    if (above == increasing)
+      hi = mid;
+    else
+      lo = mid;
   }
   return 0.5 * (lo + hi);
 }
@@ -76,7 +79,8 @@ ArcticSparDesign designArcticSpar(const ArcticSparInputs& in) {
   const double slope = 1.0 / std::tan(in.coneAngleDeg * M_PI / 180.0);  // dr/dz
   d.coneTopRadius = r + (in.coneTopZ - in.coneBottomZ) * slope;
   // 1. profile
-  d.profile = hydro::HullProfile({{-in.draft, r}, {in.coneBottomZ, r}, {in.coneTopZ, d.coneTopRadius}, {in.deckZ, d.coneTopRadius}});
+  d.profile = hydro::HullProfile(
+      {{-in.draft, r}, {in.coneBottomZ, r}, {in.coneTopZ, d.coneTopRadius}, {in.deckZ, d.coneTopRadius}});
   // 2. hydrostatics
   const hydro::UprightDisplacement u = d.profile.uprightBelow(0.0);
   d.waterlineRadius = u.waterlineRadius;
@@ -93,7 +97,8 @@ ArcticSparDesign designArcticSpar(const ArcticSparInputs& in) {
   d.addedMass = hydro::stripTheoryAddedMass(d.profile, rho, in.addedMass);
   // 5. KG and spring stiffness for the surge and pitch periods
   const double kgMax = in.draft + (rho * g * (d.waterplaneInertia + d.displacedVolume * d.centreOfBuoyancyZ) -
-                                   in.fairleadZ * in.mooringVerticalLoad) / (d.mass * g);
+                                   in.fairleadZ * in.mooringVerticalLoad) /
+                                      (d.mass * g);
   double k = (d.mass + d.addedMass(0, 0)) * std::pow(2 * M_PI / in.targetSurgePeriod, 2);
   double kg = 0.5 * kgMax;
   for (d.iterations = 1; d.iterations <= 50; ++d.iterations) {
@@ -128,7 +133,8 @@ ArcticSparDesign designArcticSpar(const ArcticSparInputs& in) {
   d.surgePeriod = sp.surge;
   d.pitchPeriod = sp.pitch;
   const Eigen::Matrix2d mm = surgePitchMass(d, d.zG);
-  d.pitchPeriodUncoupled = 2 * M_PI * std::sqrt(mm(1, 1) / (d.pitchStiffness + k * in.fairleadZ * in.fairleadZ));
+  d.pitchPeriodUncoupled =
+      2 * M_PI * std::sqrt(mm(1, 1) / (d.pitchStiffness + k * in.fairleadZ * in.fairleadZ));
   // 7. yaw placeholder: the horizontal stiffness acting tangentially at the hull radius
   d.yawStiffness = k * r * r;
   d.yawPeriod = 2 * M_PI * std::sqrt(d.massProperties.inertiaAboutCentreOfGravity(2, 2) / d.yawStiffness);
@@ -141,11 +147,13 @@ std::string ArcticSparDesign::report() const {
   const auto& in = inputs;
   s << "Arctic Spar design calculation (docs/hydro.md)\n"
     << "  geometry: D = " << in.hullDiameter << " m, draft = " << in.draft << " m, cone " << in.coneAngleDeg
-    << " deg from z = " << in.coneBottomZ << " to " << in.coneTopZ << " m (r = " << 0.5 * in.hullDiameter << " -> "
-    << coneTopRadius << " m), waterline r = " << waterlineRadius << " m, deck z = " << in.deckZ << " m\n"
+    << " deg from z = " << in.coneBottomZ << " to " << in.coneTopZ << " m (r = " << 0.5 * in.hullDiameter
+    << " -> " << coneTopRadius << " m), waterline r = " << waterlineRadius << " m, deck z = " << in.deckZ
+    << " m\n"
     << "  V = " << displacedVolume << " m^3, z_B = " << centreOfBuoyancyZ << " m, A_wp = " << waterplaneArea
     << " m^2, I_wp = " << waterplaneInertia << " m^4\n"
-    << "  mooring vertical load F_v = " << in.mooringVerticalLoad << " N -> mass = rho V - F_v/g = " << mass << " kg\n"
+    << "  mooring vertical load F_v = " << in.mooringVerticalLoad << " N -> mass = rho V - F_v/g = " << mass
+    << " kg\n"
     << "  added mass (strip theory): A11 = " << addedMass(0, 0) << " kg, A15 = " << addedMass(0, 4)
     << " kg m, A55 = " << addedMass(4, 4) << " kg m^2, A33 = " << addedMass(2, 2) << " kg\n"
     << "  pitch r_gyr = " << in.pitchRadiusOfGyration << " m (about CG) -> KG = " << kg << " m (zG = " << zG
@@ -153,8 +161,8 @@ std::string ArcticSparDesign::report() const {
     << "  stand-in mooring: k = " << springStiffness << " N/m at z = " << in.fairleadZ
     << " m; yaw r_gyr = " << in.yawRadiusOfGyration << " m, k_yaw = " << yawStiffness << " N m/rad\n"
     << "  linear periods: heave " << heavePeriod << " s (paper 24.7), pitch " << pitchPeriod << " s (target "
-    << in.targetPitchPeriod << "; uncoupled about the reference " << pitchPeriodUncoupled << "), surge " << surgePeriod
-    << " s (target " << in.targetSurgePeriod << "), yaw " << yawPeriod << " s\n";
+    << in.targetPitchPeriod << "; uncoupled about the reference " << pitchPeriodUncoupled << "), surge "
+    << surgePeriod << " s (target " << in.targetSurgePeriod << "), yaw " << yawPeriod << " s\n";
   return s.str();
 }
 

@@ -10,8 +10,8 @@
 //  4. added mass by strip theory (Ca per strip, keel disc rho D^3/3), no radiation damping;
 //  5. KG and the mooring stand-in's horizontal stiffness k (at the fairlead level) solved together so
 //     that the coupled surge–pitch eigenproblem
-//        det(-w^2 [[m + A11, m zG + A15], [m zG + A15, m (r55^2 + zG^2) + A55]] + [[k, k zf], [k zf, C55 + k zf^2]]) = 0,
-//        C55 = rho g (I_wp + V z_B) - m g zG - zf F_v
+//        det(-w^2 [[m + A11, m zG + A15], [m zG + A15, m (r55^2 + zG^2) + A55]] + [[k, k zf], [k zf, C55 + k
+//        zf^2]]) = 0, C55 = rho g (I_wp + V z_B) - m g zG - zf F_v
 //     has the paper's surge and pitch periods (pitch radius of gyration r55 about the CG chosen);
 //  6. the heave period 2 pi sqrt((m + A33)/(rho g A_wp)) is then a prediction, not a target;
 //  7. yaw radius of gyration chosen (see yawRadiusOfGyration) and a yaw spring k R_f^2 as a placeholder.
@@ -25,14 +25,14 @@
 namespace icebond::scenes {
 
 struct ArcticSparInputs {
-  hydro::WaterProperties water;       // rho, g
-  double waterDepth = 320.0;          // [m]
-  double hullDiameter = 36.0;         // lower cylinder D [m]
-  double draft = 204.0;               // keel depth below still water [m]
-  double coneBottomZ = -3.0;          // cone starts (r = D/2) [m]
-  double coneTopZ = 4.0;              // cone ends [m]
-  double coneAngleDeg = 40.0;         // cone surface from the horizontal [deg]
-  double deckZ = 20.0;                // top of the upper cylinder [m]
+  hydro::WaterProperties water;  // rho, g
+  double waterDepth = 320.0;     // [m]
+  double hullDiameter = 36.0;    // lower cylinder D [m]
+  double draft = 204.0;          // keel depth below still water [m]
+  double coneBottomZ = -3.0;     // cone starts (r = D/2) [m]
+  double coneTopZ = 4.0;         // cone ends [m]
+  double coneAngleDeg = 40.0;    // cone surface from the horizontal [deg]
+  double deckZ = 20.0;           // top of the upper cylinder [m]
   // the mooring's pull on the hull at rest, downwards, summed over the 14 lines; assumption until
   // the mooring design supplies it: 14 x 1.75 MN (about 2.5 MN pretension at ~45 deg at the fairlead)
   double mooringVerticalLoad = 2.45e7;  // [N]
@@ -50,28 +50,28 @@ struct ArcticSparInputs {
 struct ArcticSparDesign {
   ArcticSparInputs inputs;
   hydro::HullProfile profile;
-  double waterlineRadius = 0.0;        // [m]
-  double coneTopRadius = 0.0;          // [m]
-  double displacedVolume = 0.0;        // V [m^3]
-  double centreOfBuoyancyZ = 0.0;      // z_B [m]
-  double waterplaneArea = 0.0;         // [m^2]
-  double waterplaneInertia = 0.0;      // [m^4]
-  double mass = 0.0;                   // [kg]
-  double kg = 0.0;                     // CG above the keel [m]
-  double zG = 0.0;                     // CG height (reference point at still water) [m]
-  double gm = 0.0;                     // metacentric height KB + BM - KG [m]
+  double waterlineRadius = 0.0;    // [m]
+  double coneTopRadius = 0.0;      // [m]
+  double displacedVolume = 0.0;    // V [m^3]
+  double centreOfBuoyancyZ = 0.0;  // z_B [m]
+  double waterplaneArea = 0.0;     // [m^2]
+  double waterplaneInertia = 0.0;  // [m^4]
+  double mass = 0.0;               // [kg]
+  double kg = 0.0;                 // CG above the keel [m]
+  double zG = 0.0;                 // CG height (reference point at still water) [m]
+  double gm = 0.0;                 // metacentric height KB + BM - KG [m]
   hydro::HullMassProperties massProperties;
   hydro::Matrix6d addedMass = hydro::Matrix6d::Zero();             // A_inf, strip theory [SI]
   hydro::Matrix6d hydrostaticStiffness = hydro::Matrix6d::Zero();  // buoyancy only [SI]
-  double pitchStiffness = 0.0;         // C55 incl. weight and mooring vertical load [N m/rad]
-  double springStiffness = 0.0;        // horizontal stand-in mooring stiffness at the fairlead [N/m]
-  double yawStiffness = 0.0;           // stand-in yaw spring [N m/rad]
+  double pitchStiffness = 0.0;   // C55 incl. weight and mooring vertical load [N m/rad]
+  double springStiffness = 0.0;  // horizontal stand-in mooring stiffness at the fairlead [N/m]
+  double yawStiffness = 0.0;     // stand-in yaw spring [N m/rad]
   // predictions of the linear model
-  double heavePeriod = 0.0;            // [s]
-  double surgePeriod = 0.0;            // coupled surge mode [s]
-  double pitchPeriod = 0.0;            // coupled pitch mode [s]
-  double pitchPeriodUncoupled = 0.0;   // pitch alone about the reference point [s]
-  double yawPeriod = 0.0;              // [s]
+  double heavePeriod = 0.0;           // [s]
+  double surgePeriod = 0.0;           // coupled surge mode [s]
+  double pitchPeriod = 0.0;           // coupled pitch mode [s]
+  double pitchPeriodUncoupled = 0.0;  // pitch alone about the reference point [s]
+  double yawPeriod = 0.0;             // [s]
   int iterations = 0;
   std::string report() const;
 };

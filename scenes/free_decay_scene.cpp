@@ -30,7 +30,8 @@ int dofIndex(const std::string& name) {
 
 const char* dofName(int dof) { return dof >= 0 && dof < 6 ? kDofNames[dof] : "?"; }
 
-FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath, std::ostream* log, bool quiet) {
+FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath, std::ostream* log,
+                             bool quiet) {
   requireRange("dof index", s.dof, 0, true, 5, true);
   requireRange("offset", s.offset, -50.0, true, 50.0, true);
   requireRange("dt", s.timeStep, 1e-5, true, 1.0, true);
@@ -40,7 +41,8 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
   r.design = designArcticSpar(s.spar);
   const ArcticSparDesign& d = r.design;
   const hydro::WaterProperties& water = s.spar.water;
-  const double predicted[6] = {d.surgePeriod, d.surgePeriod, d.heavePeriod, d.pitchPeriod, d.pitchPeriod, d.yawPeriod};
+  const double predicted[6] = {d.surgePeriod, d.surgePeriod, d.heavePeriod,
+                               d.pitchPeriod, d.pitchPeriod, d.yawPeriod};
   r.predictedPeriod = predicted[s.dof];
   r.paperPeriod = kPaperPeriod[s.dof];
   r.duration = s.duration > 0 ? s.duration : 8.0 * r.predictedPeriod;
@@ -67,7 +69,8 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
     sc.gravity = water.gravity;
     sc.length = s.wamitLength;
     wamit = hydro::readWamitRadiation(s.wamitRoot + ".1", sc);
-    if (!wamit->hasInfinite) throw ParameterError("parameter 'wamit': " + s.wamitRoot + ".1 has no PER = 0 (A_inf) rows");
+    if (!wamit->hasInfinite)
+      throw ParameterError("parameter 'wamit': " + s.wamitRoot + ".1 has no PER = 0 (A_inf) rows");
     def.addedMassInfinite = wamit->addedMassInfinite;
     stiffness = hydro::readWamitHydrostatics(s.wamitRoot + ".hst", sc);
   }
@@ -90,8 +93,8 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
   hull.addLoad(std::make_unique<hydro::MorisonDrag>(d.profile, mo));
   // mooring stand-in: vertical pull and horizontal spring at the fairlead level, yaw spring
   const Eigen::Vector3d fairlead(0, 0, s.spar.fairleadZ);
-  hull.addLoad(std::make_unique<hydro::ConstantForce>(Eigen::Vector3d(0, 0, -s.spar.mooringVerticalLoad), fairlead,
-                                                      "mooring-vertical-load"));
+  hull.addLoad(std::make_unique<hydro::ConstantForce>(Eigen::Vector3d(0, 0, -s.spar.mooringVerticalLoad),
+                                                      fairlead, "mooring-vertical-load"));
   hydro::LinearSpringOptions so;
   const double k = s.springStiffness > 0 ? s.springStiffness : d.springStiffness;
   so.stiffness = {k, k, 0};
@@ -99,7 +102,8 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
   so.yawStiffness = s.yawStiffness > 0 ? s.yawStiffness : d.yawStiffness;
   hull.addLoad(std::make_unique<hydro::LinearSpring>(so));
 
-  std::vector<std::string> cols = {"time_s", "surge_m", "sway_m", "heave_m", "roll_deg", "pitch_deg", "yaw_deg"};
+  std::vector<std::string> cols = {"time_s",   "surge_m",   "sway_m", "heave_m",
+                                   "roll_deg", "pitch_deg", "yaw_deg"};
   for (auto& c : hull.loadColumns()) cols.push_back(c);
   std::optional<CsvWriter> csv;
   if (!csvPath.empty()) csv.emplace(csvPath, cols);
@@ -129,37 +133,45 @@ namespace {
 void declareFreeDecay(Parameters& p) {
   const ArcticSparInputs a;
   const FreeDecaySetup f;
-  p.text("dof", "heave", "degree of freedom given the initial offset", {"surge", "sway", "heave", "roll", "pitch", "yaw"});
-  p.real("offset", f.offset, "m or deg", "initial offset in that DOF (m for surge/sway/heave, deg for roll/pitch/yaw)",
-         -50.0, 50.0);
+  p.text("dof", "heave", "degree of freedom given the initial offset",
+         {"surge", "sway", "heave", "roll", "pitch", "yaw"});
+  p.real("offset", f.offset, "m or deg",
+         "initial offset in that DOF (m for surge/sway/heave, deg for roll/pitch/yaw)", -50.0, 50.0);
   p.real("duration", f.duration, "s", "simulated time (0: 8 predicted periods of the DOF)", 0.0, 1e6);
   p.real("dt", f.timeStep, "s", "hull integration step", 1e-5, 1.0);
   p.real("sample-interval", f.sampleInterval, "s", "output and analysis sampling interval", 1e-5, 100.0);
   p.text("hydrostatics", "linear", "linear restoring matrix, or exact submerged volume at the pose",
          {"linear", "nonlinear"});
   p.text("free-dofs", "all", "all six DOFs free, or only the offset DOF", {"all", "single"});
-  p.real("drag-coefficient", f.dragCoefficient, "-", "Morison drag coefficient of the hull strips", 0.0, 10.0);
-  p.real("keel-drag-coefficient", f.keelDragCoefficient, "-", "axial drag coefficient of the keel disc", 0.0, 20.0);
-  p.real("spring-stiffness", 0.0, "N/m", "stand-in mooring horizontal stiffness at the fairlead (0: designed for surge-period)",
-         0.0, 1e10);
+  p.real("drag-coefficient", f.dragCoefficient, "-", "Morison drag coefficient of the hull strips", 0.0,
+         10.0);
+  p.real("keel-drag-coefficient", f.keelDragCoefficient, "-", "axial drag coefficient of the keel disc", 0.0,
+         20.0);
+  p.real("spring-stiffness", 0.0, "N/m",
+         "stand-in mooring horizontal stiffness at the fairlead (0: designed for surge-period)", 0.0, 1e10);
   p.real("yaw-stiffness", 0.0, "N m/rad", "stand-in mooring yaw stiffness (0: designed, k R^2)", 0.0, 1e14);
-  p.text("wamit", "", "WAMIT root path: ROOT.1 (A_inf, B for radiation memory) and ROOT.hst replace strip theory");
+  p.text("wamit", "",
+         "WAMIT root path: ROOT.1 (A_inf, B for radiation memory) and ROOT.hst replace strip theory");
   p.positive("wamit-ulen", f.wamitLength, "m", "WAMIT length scale ULEN");
-  p.real("radiation-sample-interval", f.radiationSampleInterval, "s", "radiation memory sampling interval", 1e-4, 10.0);
+  p.real("radiation-sample-interval", f.radiationSampleInterval, "s", "radiation memory sampling interval",
+         1e-4, 10.0);
   p.real("radiation-memory", f.radiationMemory, "s", "radiation memory length", 0.1, 1e4);
   // the spar design inputs (DESIGN.md section 6)
   p.real("draft", a.draft, "m", "keel depth below still water", 1.0, 319.0);
   p.real("hull-diameter", a.hullDiameter, "m", "lower cylinder diameter", 1.0, 500.0);
   p.real("cone-angle", a.coneAngleDeg, "deg", "ice cone surface angle from the horizontal", 5.0, 85.0);
-  p.real("mooring-vertical-load", a.mooringVerticalLoad, "N", "mooring pull on the hull at rest (downwards)", 0.0, 1e10);
+  p.real("mooring-vertical-load", a.mooringVerticalLoad, "N", "mooring pull on the hull at rest (downwards)",
+         0.0, 1e10);
   p.real("fairlead-z", a.fairleadZ, "m", "fairlead level", -319.0, 0.0);
-  p.real("pitch-gyradius", a.pitchRadiusOfGyration, "m", "pitch/roll radius of gyration about the CG", 1.0, 500.0);
+  p.real("pitch-gyradius", a.pitchRadiusOfGyration, "m", "pitch/roll radius of gyration about the CG", 1.0,
+         500.0);
   p.real("yaw-gyradius", a.yawRadiusOfGyration, "m", "yaw radius of gyration", 1.0, 500.0);
-  p.real("surge-period", a.targetSurgePeriod, "s", "design target surge period (sets the spring)", 10.0, 5000.0);
+  p.real("surge-period", a.targetSurgePeriod, "s", "design target surge period (sets the spring)", 10.0,
+         5000.0);
   p.real("pitch-period", a.targetPitchPeriod, "s", "design target pitch period (sets KG)", 5.0, 500.0);
   p.real("added-mass-coefficient", a.addedMass.transverseCoefficient, "-", "strip-theory Ca", 0.0, 10.0);
-  p.real("keel-added-mass-coefficient", a.addedMass.keelDiscCoefficient, "-", "multiplier on the keel disc A33 = rho D^3/3",
-         0.0, 10.0);
+  p.real("keel-added-mass-coefficient", a.addedMass.keelDiscCoefficient, "-",
+         "multiplier on the keel disc A33 = rho D^3/3", 0.0, 10.0);
   p.real("water-density", a.water.density, "kg/m^3", "sea water density", 1.0, 2000.0);
   p.real("gravity", a.water.gravity, "m/s^2", "gravitational acceleration", 0.1, 100.0);
 }
@@ -200,13 +212,15 @@ int runFreeDecayScene(const RunContext& ctx) {
   SummaryWriter sum(ctx.outDir / "summary.ini", "IceBond free-decay scene results (Arctic Spar)");
   sum.add("dof", std::string(name));
   sum.add("offset", s.offset, s.dof < 3 ? "m" : "deg");
-  sum.add("period_s", r.estimate.valid() ? r.estimate.period : 0.0, "mean up-crossing interval (0: fewer than 2 crossings)");
+  sum.add("period_s", r.estimate.valid() ? r.estimate.period : 0.0,
+          "mean up-crossing interval (0: fewer than 2 crossings)");
   sum.add("damping_ratio", r.estimate.dampingRatio, "log decrement of successive positive peaks");
   sum.add("crossings", double(r.estimate.crossings));
   sum.add("predicted_period_s", r.predictedPeriod, "linear design model (arctic_spar.h)");
   if (r.paperPeriod > 0) {
     sum.add("paper_period_s", r.paperPeriod, "Jang & Kim 2021, Table 2");
-    sum.add("difference_from_paper", r.estimate.valid() ? r.estimate.period / r.paperPeriod - 1.0 : 0.0, "relative");
+    sum.add("difference_from_paper", r.estimate.valid() ? r.estimate.period / r.paperPeriod - 1.0 : 0.0,
+            "relative");
   }
   sum.add("duration_s", r.duration);
   sum.add("mass_kg", r.design.mass);
@@ -215,22 +229,24 @@ int runFreeDecayScene(const RunContext& ctx) {
   if (ctx.log) {
     *ctx.log << r.design.report();
     *ctx.log << "free-decay " << name << " (offset " << s.offset << (s.dof < 3 ? " m" : " deg") << ", "
-             << (s.nonlinearHydrostatics ? "nonlinear" : "linear") << " hydrostatics): period " << r.estimate.period
-             << " s, damping ratio " << r.estimate.dampingRatio << " | linear prediction " << r.predictedPeriod << " s";
+             << (s.nonlinearHydrostatics ? "nonlinear" : "linear") << " hydrostatics): period "
+             << r.estimate.period << " s, damping ratio " << r.estimate.dampingRatio
+             << " | linear prediction " << r.predictedPeriod << " s";
     if (r.paperPeriod > 0)
       *ctx.log << " | paper (Table 2) " << r.paperPeriod << " s, difference "
                << 100.0 * (r.estimate.period / r.paperPeriod - 1.0) << " %";
     *ctx.log << "\nwrote " << (ctx.outDir / "timeseries.csv").string() << ", summary.ini, scene.ini\n";
   }
   if (!r.estimate.valid()) {
-    if (ctx.log) *ctx.log << "warning: fewer than 2 up-crossings: run longer (duration) to estimate the period\n";
+    if (ctx.log)
+      *ctx.log << "warning: fewer than 2 up-crossings: run longer (duration) to estimate the period\n";
   }
   return 0;
 }
 
-const SceneRegistrar kFreeDecay(SceneDefinition{"free-decay",
-                                                "Arctic Spar free decay in one DOF: natural period and damping vs the paper",
-                                                declareFreeDecay, runFreeDecayScene});
+const SceneRegistrar kFreeDecay(SceneDefinition{
+    "free-decay", "Arctic Spar free decay in one DOF: natural period and damping vs the paper",
+    declareFreeDecay, runFreeDecayScene});
 
 }  // namespace
 }  // namespace icebond::scenes

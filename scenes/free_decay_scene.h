@@ -16,19 +16,19 @@ namespace icebond::scenes {
 
 struct FreeDecaySetup {
   ArcticSparInputs spar;
-  int dof = 2;                          // 0..5 surge..yaw
-  double offset = 2.0;                  // initial offset [m] (surge, sway, heave) or [deg] (roll, pitch, yaw)
-  double duration = 0.0;                // [s]; 0: 8 predicted periods of the DOF
-  double timeStep = 0.01;               // hull integration step [s]
-  double sampleInterval = 0.1;          // CSV and analysis sampling [s]
-  bool nonlinearHydrostatics = false;   // exact submerged volume instead of the linear matrix
-  bool singleDof = false;               // lock every other DOF
-  double dragCoefficient = 1.0;         // Morison Cd of the hull strips [-]
-  double keelDragCoefficient = 0.0;     // axial Cd of the keel disc [-]
-  double springStiffness = 0.0;         // [N/m]; 0: from the design (surge period)
-  double yawStiffness = 0.0;            // [N m/rad]; 0: from the design
-  std::string wamitRoot;                // ROOT.1 / ROOT.hst instead of strip theory (empty: none)
-  double wamitLength = 1.0;             // WAMIT ULEN [m]
+  int dof = 2;                         // 0..5 surge..yaw
+  double offset = 2.0;                 // initial offset [m] (surge, sway, heave) or [deg] (roll, pitch, yaw)
+  double duration = 0.0;               // [s]; 0: 8 predicted periods of the DOF
+  double timeStep = 0.01;              // hull integration step [s]
+  double sampleInterval = 0.1;         // CSV and analysis sampling [s]
+  bool nonlinearHydrostatics = false;  // exact submerged volume instead of the linear matrix
+  bool singleDof = false;              // lock every other DOF
+  double dragCoefficient = 1.0;        // Morison Cd of the hull strips [-]
+  double keelDragCoefficient = 0.0;    // axial Cd of the keel disc [-]
+  double springStiffness = 0.0;        // [N/m]; 0: from the design (surge period)
+  double yawStiffness = 0.0;           // [N m/rad]; 0: from the design
+  std::string wamitRoot;               // ROOT.1 / ROOT.hst instead of strip theory (empty: none)
+  double wamitLength = 1.0;            // WAMIT ULEN [m]
   double radiationSampleInterval = 0.05;  // [s]
   double radiationMemory = 60.0;          // [s]
 };
@@ -43,8 +43,8 @@ struct FreeDecayResult {
 };
 
 // Runs the free decay; csvPath empty: no CSV.
-FreeDecayResult runFreeDecay(const FreeDecaySetup& setup, const std::string& csvPath = "", std::ostream* log = nullptr,
-                             bool quiet = true);
+FreeDecayResult runFreeDecay(const FreeDecaySetup& setup, const std::string& csvPath = "",
+                             std::ostream* log = nullptr, bool quiet = true);
 
 // "surge".."yaw" -> 0..5 (ParameterError naming 'dof' otherwise).
 int dofIndex(const std::string& name);

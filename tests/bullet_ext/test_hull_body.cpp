@@ -38,39 +38,44 @@ hydro::HullMassProperties floatingMass(const hydro::HullProfile& p, double zG, d
 }  // namespace
 
 // The compound's children reproduce the profile: a sphere placed 0.3 m outside the cone surface
-// (along its normal) with radius 0.5 m overlaps by 0.2 m within 1 cm, normal within 0.01; the same on
-// the cylinder.
+// (along its normal) with radius 0.5 m overlaps by 0.2 m, within 1e-6 m for the exact frustum
+// (segments = 0) and 1 cm for the 128-gon convex hull, normal within 1e-6 / 0.01; the same on the cylinder.
 TEST(HullShape, ConeAndCylinderSurfaces) {
-  const hydro::HullProfile p = coneProfile();
-  HullShape shape(p, 128);
-  ASSERT_EQ(shape.getNumChildShapes(), 3);
-  btTransform id;
-  id.setIdentity();
-  btVector3 lo, hi;
-  shape.getAabb(id, lo, hi);
-  EXPECT_NEAR(hi.z(), 10.0, 0.1);
-  EXPECT_NEAR(lo.z(), -60.0, 0.1);
-  EXPECT_NEAR(hi.x(), p.maxRadius(), 0.1);
-  const double n = std::sqrt(1 + kSlope * kSlope);
-  for (double z : {-2.0, 0.0, 2.5}) {
-    for (double angle : {0.0, 0.7, 2.0}) {
-      const double rho = p.radiusAt(z) + 0.3 * n;  // 0.3 m from the cone line in the (r, z) plane
-      const Eigen::Vector3d centre(rho * std::cos(angle), rho * std::sin(angle), z);
-      // closest-point offset along the normal is also 0.3 m, so the nearest surface point is on the cone
-      SphereContact best;
-      for (int c = 0; c < shape.getNumChildShapes(); ++c) {
-        const SphereContact sc = sphereVsShape(centre, 0.5, *shape.getChildShape(c), shape.getChildTransform(c));
-        if (sc.touching && sc.overlap > best.overlap) best = sc;
+  for (int segments : {0, 128}) {
+    const double tol = segments == 0 ? 1e-6 : 0.01;
+    const hydro::HullProfile p = coneProfile();
+    HullShape shape(p, segments);
+    ASSERT_EQ(shape.getNumChildShapes(), 3);
+    btTransform id;
+    id.setIdentity();
+    btVector3 lo, hi;
+    shape.getAabb(id, lo, hi);
+    EXPECT_NEAR(hi.z(), 10.0, 0.1);
+    EXPECT_NEAR(lo.z(), -60.0, 0.1);
+    EXPECT_NEAR(hi.x(), p.maxRadius(), 0.1);
+    const double n = std::sqrt(1 + kSlope * kSlope);
+    for (double z : {-2.0, 0.0, 2.5}) {
+      for (double angle : {0.0, 0.7, 2.0}) {
+        const double rho = p.radiusAt(z) + 0.3 * n;  // 0.3 m from the cone line in the (r, z) plane
+        const Eigen::Vector3d centre(rho * std::cos(angle), rho * std::sin(angle), z);
+        // closest-point offset along the normal is also 0.3 m, so the nearest surface point is on the cone
+        SphereContact best;
+        for (int c = 0; c < shape.getNumChildShapes(); ++c) {
+          const SphereContact sc =
+              sphereVsShape(centre, 0.5, *shape.getChildShape(c), shape.getChildTransform(c));
+          if (sc.touching && sc.overlap > best.overlap) best = sc;
+        }
+        ASSERT_TRUE(best.touching) << "z " << z << " angle " << angle;
+        EXPECT_NEAR(best.overlap, 0.2, tol) << "z " << z << " angle " << angle << " segments " << segments;
+        const Eigen::Vector3d expectedNormal(std::cos(angle) / n, std::sin(angle) / n, -kSlope / n);
+        EXPECT_LT((best.normal - expectedNormal).norm(), tol) << "z " << z << " angle " << angle;
       }
-      ASSERT_TRUE(best.touching) << "z " << z << " angle " << angle;
-      EXPECT_NEAR(best.overlap, 0.2, 0.01) << "z " << z << " angle " << angle;
-      const Eigen::Vector3d expectedNormal(std::cos(angle) / n, std::sin(angle) / n, -kSlope / n);
-      EXPECT_LT((best.normal - expectedNormal).norm(), 0.01) << "z " << z << " angle " << angle;
     }
+    const SphereContact cyl =
+        sphereVsShape({18.3, 0, -30}, 0.5, *shape.getChildShape(0), shape.getChildTransform(0));
+    ASSERT_TRUE(cyl.touching);
+    EXPECT_NEAR(cyl.overlap, 0.2, 1e-6);
   }
-  const SphereContact cyl = sphereVsShape({18.3, 0, -30}, 0.5, *shape.getChildShape(0), shape.getChildTransform(0));
-  ASSERT_TRUE(cyl.touching);
-  EXPECT_NEAR(cyl.overlap, 0.2, 0.01);
 }
 
 // Heave free decay run by IceWorld::step: period 2 pi sqrt((M + A33)/(rho g A_wp)) within 1 %, and the
@@ -88,10 +93,12 @@ TEST(HullBody, HeaveDecayThroughIceWorld) {
   const ice::Material steel = ice::defaultSteel();
   def.iceMaterial = &steel;
   HullBody& hull = HullBody::create(world, def);
-  hull.addLoad(std::make_unique<hydro::LinearHydrostatics>(hydro::LinearHydrostatics::fromProfile(def.profile, water)));
+  hull.addLoad(std::make_unique<hydro::LinearHydrostatics>(
+      hydro::LinearHydrostatics::fromProfile(def.profile, water)));
   const hydro::UprightDisplacement d = def.profile.uprightBelow();
-  const double expected = 2 * M_PI * std::sqrt((def.mass.mass + def.addedMassInfinite(2, 2)) /
-                                               (water.density * water.gravity * d.waterplaneArea));
+  const double expected = 2 * M_PI *
+                          std::sqrt((def.mass.mass + def.addedMassInfinite(2, 2)) /
+                                    (water.density * water.gravity * d.waterplaneArea));
   std::vector<double> t, z;
   const long steps = std::lround(5 * expected / wc.timeStep);
   for (long k = 0; k < steps; ++k) {
@@ -135,8 +142,10 @@ TEST(HullBody, IceWrenchAboutReferencePoint) {
   EXPECT_NEAR(iw(0), w.force.x(), 1e-9 * std::abs(w.force.x()));
   const Eigen::Vector3d arm(5.0, 0.0, -10.0);
   const Eigen::Vector3d expectedMoment = arm.cross(w.force);
-  EXPECT_NEAR(iw(4), expectedMoment.y(), 1e-3 * std::abs(expectedMoment.y()));  // contact point within 5 mm of (5,0,-10)
+  EXPECT_NEAR(iw(4), expectedMoment.y(),
+              1e-3 * std::abs(expectedMoment.y()));  // contact point within 5 mm of (5,0,-10)
   const double m11 = def.mass.mass + def.addedMassInfinite(0, 0);
-  EXPECT_NEAR(hull.state().velocity(0), w.force.x() / m11 * wc.timeStep, 1e-9 * std::abs(w.force.x() / m11 * wc.timeStep));
+  EXPECT_NEAR(hull.state().velocity(0), w.force.x() / m11 * wc.timeStep,
+              1e-9 * std::abs(w.force.x() / m11 * wc.timeStep));
   EXPECT_EQ(hull.state().velocity(4), 0.0);
 }

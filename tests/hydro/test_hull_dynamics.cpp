@@ -30,9 +30,10 @@ struct Cylinder {
     HullMassProperties m;
     m.mass = mass();
     m.centreOfGravity = {0, 0, zG};
-    m.inertiaAboutCentreOfGravity = Eigen::Vector3d(mass() * radiusOfGyration * radiusOfGyration,
-                                                    mass() * radiusOfGyration * radiusOfGyration,
-                                                    0.5 * mass() * r * r).asDiagonal();
+    m.inertiaAboutCentreOfGravity =
+        Eigen::Vector3d(mass() * radiusOfGyration * radiusOfGyration,
+                        mass() * radiusOfGyration * radiusOfGyration, 0.5 * mass() * r * r)
+            .asDiagonal();
     return m;
   }
 };
@@ -72,21 +73,25 @@ TEST(HullDynamics, HeavePeriodOfFloatingCylinder) {
   const Matrix6d a = stripTheoryAddedMass(c.profile, c.water.density);
   const double a33 = c.water.density * std::pow(2 * c.r, 3) / 3.0;
   ASSERT_NEAR(a(2, 2), a33, 1e-9 * a33);
-  const double expected = 2 * M_PI * std::sqrt((c.mass() + a33) / (c.water.density * c.water.gravity * M_PI * c.r * c.r));
+  const double expected =
+      2 * M_PI * std::sqrt((c.mass() + a33) / (c.water.density * c.water.gravity * M_PI * c.r * c.r));
   for (bool nonlinear : {false, true}) {
     HullDynamics hull(c.massProperties(), a, Eigen::Vector3d(0, 0, -c.water.gravity));
     Vector6d x0 = Vector6d::Zero();
     x0(2) = 0.2;
     hull.setPosition(x0);
     std::unique_ptr<HullLoad> hs;
-    if (nonlinear) hs = std::make_unique<NonlinearBuoyancy>(c.profile, c.water);
-    else hs = std::make_unique<LinearHydrostatics>(LinearHydrostatics::fromProfile(c.profile, c.water));
+    if (nonlinear)
+      hs = std::make_unique<NonlinearBuoyancy>(c.profile, c.water);
+    else
+      hs = std::make_unique<LinearHydrostatics>(LinearHydrostatics::fromProfile(c.profile, c.water));
     const Record rec = simulate(hull, {hs.get()}, 0.01, 6 * expected);
     const DecayEstimate e = estimateDecay(rec.t, rec.dof(2), 0.0);
     ASSERT_TRUE(e.valid());
     EXPECT_NEAR(e.period, expected, 0.01 * expected) << (nonlinear ? "nonlinear" : "linear") << " buoyancy";
     EXPECT_NEAR(e.dampingRatio, 0.0, 1e-3);
-    RecordProperty(nonlinear ? "heave_period_nonlinear_s" : "heave_period_linear_s", std::to_string(e.period));
+    RecordProperty(nonlinear ? "heave_period_nonlinear_s" : "heave_period_linear_s",
+                   std::to_string(e.period));
     // heave only: nothing else moves
     for (const auto& x : rec.x) EXPECT_NEAR(x(4), 0.0, 1e-9);
   }
@@ -101,7 +106,8 @@ TEST(HullDynamics, PitchPeriodFromMetacentricHeight) {
   const double gm = kb + bm - kg;
   const double a55 = c.water.density * M_PI * c.r * c.r * std::pow(c.draft, 3) / 3;
   const double inertia = c.mass() * (c.radiusOfGyration * c.radiusOfGyration + c.zG * c.zG);
-  const double expected = 2 * M_PI * std::sqrt((inertia + a55) / (c.water.density * c.water.gravity * v * gm));
+  const double expected =
+      2 * M_PI * std::sqrt((inertia + a55) / (c.water.density * c.water.gravity * v * gm));
   for (bool nonlinear : {false, true}) {
     HullDynamics hull(c.massProperties(), stripTheoryAddedMass(c.profile, c.water.density),
                       Eigen::Vector3d(0, 0, -c.water.gravity), DofLocks::freeOnly({4}));
@@ -109,8 +115,10 @@ TEST(HullDynamics, PitchPeriodFromMetacentricHeight) {
     x0(4) = 1.0 * M_PI / 180;
     hull.setPosition(x0);
     std::unique_ptr<HullLoad> hs;
-    if (nonlinear) hs = std::make_unique<NonlinearBuoyancy>(c.profile, c.water);
-    else hs = std::make_unique<LinearHydrostatics>(LinearHydrostatics::fromProfile(c.profile, c.water));
+    if (nonlinear)
+      hs = std::make_unique<NonlinearBuoyancy>(c.profile, c.water);
+    else
+      hs = std::make_unique<LinearHydrostatics>(LinearHydrostatics::fromProfile(c.profile, c.water));
     const Record rec = simulate(hull, {hs.get()}, 0.01, 6 * expected);
     const DecayEstimate e = estimateDecay(rec.t, rec.dof(4), 0.0);
     ASSERT_TRUE(e.valid());
@@ -134,7 +142,8 @@ TEST(HullDynamics, CoupledSurgePitchMatchesIndependentLinearSolution) {
   so.pointInHull = {0, 0, zf};
   LinearSpring spring(so);
   LinearHydrostatics hs = LinearHydrostatics::fromProfile(c.profile, c.water);
-  HullDynamics hull(c.massProperties(), a, Eigen::Vector3d(0, 0, -c.water.gravity), DofLocks::freeOnly({0, 4}));
+  HullDynamics hull(c.massProperties(), a, Eigen::Vector3d(0, 0, -c.water.gravity),
+                    DofLocks::freeOnly({0, 4}));
   Vector6d x0 = Vector6d::Zero();
   x0(0) = 0.3;
   x0(4) = 0.5 * M_PI / 180;
@@ -143,8 +152,9 @@ TEST(HullDynamics, CoupledSurgePitchMatchesIndependentLinearSolution) {
   Eigen::Matrix2d mm, kk;
   const double io = m * (c.radiusOfGyration * c.radiusOfGyration + c.zG * c.zG);
   mm << m + a(0, 0), m * c.zG + a(0, 4), m * c.zG + a(0, 4), io + a(4, 4);
-  const double c55 = c.water.density * c.water.gravity * (M_PI * std::pow(c.r, 4) / 4 - c.volume() * c.draft / 2) -
-                     m * c.water.gravity * c.zG;
+  const double c55 =
+      c.water.density * c.water.gravity * (M_PI * std::pow(c.r, 4) / 4 - c.volume() * c.draft / 2) -
+      m * c.water.gravity * c.zG;
   kk << k, k * zf, k * zf, c55 + k * zf * zf;
   const Eigen::Matrix2d accel = -mm.inverse() * kk;
   Eigen::Vector2d pitchMode = Eigen::EigenSolver<Eigen::Matrix2d>(accel).eigenvalues().real().cwiseAbs();
@@ -165,7 +175,8 @@ TEST(HullDynamics, CoupledSurgePitchMatchesIndependentLinearSolution) {
   for (std::size_t n = 0; n < rec.t.size(); ++n) {
     if (n > 0)
       for (int s = 0; s < sub; ++s) {
-        const Eigen::Vector4d k1 = f(y), k2 = f(y + 0.5 * h * k1), k3 = f(y + 0.5 * h * k2), k4 = f(y + h * k3);
+        const Eigen::Vector4d k1 = f(y), k2 = f(y + 0.5 * h * k1), k3 = f(y + 0.5 * h * k2),
+                              k4 = f(y + h * k3);
         y += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
       }
     maxRef0 = std::max(maxRef0, std::abs(y(0)));

@@ -54,7 +54,8 @@ TEST(HullProfile, UprightIntegralsMatchClosedForms) {
   EXPECT_NEAR(d.waterplaneInertia, M_PI * std::pow(rw, 4) / 4, 1e-6);
   // centroid of the cylinder at -103.5 m; cone part by its own closed form
   const double r0 = 18.0, r1 = rw, h = 3.0;
-  const double coneCentroidFromBase = h * (r0 * r0 + 2 * r0 * r1 + 3 * r1 * r1) / (4 * (r0 * r0 + r0 * r1 + r1 * r1));
+  const double coneCentroidFromBase =
+      h * (r0 * r0 + 2 * r0 * r1 + 3 * r1 * r1) / (4 * (r0 * r0 + r0 * r1 + r1 * r1));
   const double zB = (vCyl * -103.5 + vCone * (-3.0 + coneCentroidFromBase)) / (vCyl + vCone);
   EXPECT_NEAR(d.centroidZ, zB, 1e-9 * std::abs(zB));
 }

@@ -1,7 +1,8 @@
 // Cummins radiation memory against analytic transforms of a Gaussian damping curve
 //   B(w) = B0 exp(-((w - w0)/s)^2)  (w0/s = 5, so the part below w = 0 is below 1e-10 of B0):
 //   K(t) = (2/pi) B0 s sqrt(pi) exp(-s^2 t^2 / 4) cos(w0 t),
-//   A(w) - A_inf = (2/pi) PV int B(v)/(v^2 - w^2) dv = -(2 B0 / (sqrt(pi) w)) [F((w + w0)/s) + F((w - w0)/s)],
+//   A(w) - A_inf = (2/pi) PV int B(v)/(v^2 - w^2) dv = -(2 B0 / (sqrt(pi) w)) [F((w + w0)/s) + F((w -
+//   w0)/s)],
 // F the Dawson integral (Kramers–Kronig; Ogilvie 1964).
 #include <gtest/gtest.h>
 
@@ -18,7 +19,9 @@ namespace {
 constexpr double kB0 = 2.0e6, kW0 = 1.0, kS = 0.2;
 
 double gaussB(double w) { return kB0 * std::exp(-std::pow((w - kW0) / kS, 2)); }
-double gaussK(double t) { return 2 / M_PI * kB0 * kS * std::sqrt(M_PI) * std::exp(-kS * kS * t * t / 4) * std::cos(kW0 * t); }
+double gaussK(double t) {
+  return 2 / M_PI * kB0 * kS * std::sqrt(M_PI) * std::exp(-kS * kS * t * t / 4) * std::cos(kW0 * t);
+}
 // Dawson F(x) = int_0^x exp(t^2 - x^2) dt, Simpson with 4000 intervals
 double dawson(double x) {
   const int n = 4000;
@@ -54,7 +57,8 @@ TEST(HullRetardationFunction, GaussianDampingMatchesAnalyticTransform) {
   const RetardationFunction k = RetardationFunction::fromDamping(w, b, 0.05, 40.0);
   ASSERT_EQ(k.size(), 801u);
   double worst = 0.0;
-  for (std::size_t i = 0; i < k.size(); ++i) worst = std::max(worst, std::abs(k.sample(i)(2, 2) - gaussK(i * 0.05)));
+  for (std::size_t i = 0; i < k.size(); ++i)
+    worst = std::max(worst, std::abs(k.sample(i)(2, 2) - gaussK(i * 0.05)));
   EXPECT_LT(worst, 1e-3 * gaussK(0.0)) << "worst |K - K_exact| = " << worst;
   EXPECT_EQ(k.sample(10)(0, 0), 0.0);
   // a coarse WAMIT-like grid (dw = 0.05) is not aliased: K stays small where the exact K is ~0

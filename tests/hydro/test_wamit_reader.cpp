@@ -2,12 +2,12 @@
 // the redimensionalisation of the WAMIT manual; malformed files name the line; and the real OC3-Hywind
 // files (tests/data/oc3_hywind, provenance in its README) against the values NREL published.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "hydro/added_mass.h"
 #include "hydro/hull_profile.h"
@@ -26,8 +26,10 @@ fs::path writeFile(const std::string& name, const std::string& text) {
 
 std::string expectFormatError(const fs::path& p, bool radiation) {
   try {
-    if (radiation) readWamitRadiation(p);
-    else readWamitHydrostatics(p);
+    if (radiation)
+      readWamitRadiation(p);
+    else
+      readWamitHydrostatics(p);
   } catch (const WamitFormatError& e) {
     return e.what();
   }
@@ -67,7 +69,7 @@ TEST(HullWamitReader, SmallRadiationFileUnitsAndSigns) {
   EXPECT_DOUBLE_EQ(r.addedMass[0](0, 0), 1000.0 * 8 * 9.0);
   EXPECT_NEAR(r.damping[0](0, 0), 1000.0 * 0.5 * 8 * 0.1, 1e-7 * 400);     // rho omega L^3 (PER to 8 digits)
   EXPECT_NEAR(r.damping[0](0, 4), 1000.0 * 0.5 * 16 * -0.04, 1e-7 * 320);  // rho omega L^4
-  EXPECT_NEAR(r.damping[1](4, 4), 1000.0 * 1.0 * 32 * 0.05, 1e-7 * 1600);   // rho omega L^5
+  EXPECT_NEAR(r.damping[1](4, 4), 1000.0 * 1.0 * 32 * 0.05, 1e-7 * 1600);  // rho omega L^5
   EXPECT_EQ(r.damping[1](0, 4), 0.0);
   fs::remove(p);
 }
@@ -120,8 +122,8 @@ TEST(HullWamitReader, MalformedFilesNameTheLine) {
 // The real OC3-Hywind files (ULEN = 1, rho = 1025, g = 9.80665): the README's reference values.
 TEST(HullWamitReader, Oc3HywindHydrostatics) {
   const Matrix6d c = readWamitHydrostatics(kOc3 / "Spar.hst");
-  EXPECT_NEAR(c(2, 2), 332941.0, 1.0);            // rho g Cbar33 [N/m], OC3 report eq. 4-3
-  EXPECT_NEAR(c(3, 3), -4.99918e9, 1e4);          // [N m/rad]
+  EXPECT_NEAR(c(2, 2), 332941.0, 1.0);    // rho g Cbar33 [N/m], OC3 report eq. 4-3
+  EXPECT_NEAR(c(3, 3), -4.99918e9, 1e4);  // [N m/rad]
   EXPECT_NEAR(c(4, 4), -4.99918e9, 1e4);
   EXPECT_EQ(c(0, 0), 0.0);
 }

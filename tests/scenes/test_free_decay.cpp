@@ -12,8 +12,8 @@
 #include <sstream>
 #include <string>
 
-#include "scenes/arctic_spar.h"
 #include "ice/validation.h"
+#include "scenes/arctic_spar.h"
 #include "scenes/free_decay_scene.h"
 
 namespace fs = std::filesystem;
@@ -36,7 +36,8 @@ CliResult cli(const std::string& args) {
 }
 
 fs::path tempDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("icebond_free_decay_" + name + "_" + std::to_string(::getpid()));
+  const fs::path p =
+      fs::temp_directory_path() / ("icebond_free_decay_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   return p;
 }
@@ -100,8 +101,9 @@ TEST(FreeDecayScene, HeaveAndPitchPeriodsMatchThePaper) {
   };
   for (const Case c : {Case{"heave", 24.7}, Case{"pitch", 39.0}}) {
     const fs::path out = tempDir(c.dof);
-    const CliResult r = cli(std::string("run free-decay --set dof=") + c.dof + " --set offset=2 --set duration=" +
-                            std::to_string(5 * c.paper) + " --out " + out.string() + " -q");
+    const CliResult r = cli(std::string("run free-decay --set dof=") + c.dof +
+                            " --set offset=2 --set duration=" + std::to_string(5 * c.paper) + " --out " +
+                            out.string() + " -q");
     ASSERT_EQ(r.code, 0) << r.output;
     auto kv = readIni(out / "summary.ini");
     ASSERT_TRUE(kv.count("period_s")) << r.output;
