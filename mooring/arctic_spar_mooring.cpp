@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
+
 #include "ice/validation.h"
 
 namespace icebond::mooring {
@@ -14,6 +16,7 @@ void ArcticSparMooringDesignInputs::validate() const {
   requirePositive("hullDiameter [m]", hullDiameter);
   requirePositive("draft [m]", draft);
   requireNonNegative("surgeAddedMassCoefficient [-]", surgeAddedMassCoefficient);
+  requireNonNegative("surgeAddedMassOverride [kg]", surgeAddedMassOverride);
   requirePositive("waterDepth [m]", waterDepth);
   requirePositive("waterDensity [kg/m^3]", waterDensity);
   requirePositive("gravity [m/s^2]", gravity);
@@ -31,9 +34,31 @@ void ArcticSparMooringDesignInputs::validate() const {
   requireNonNegative("tangentialAddedMassCoefficient [-]", tangentialAddedMassCoefficient);
   requireNonNegative("internalDampingRatio [-]", internalDampingRatio);
   if (lineCount < 8) requireRange("lineCount (line 8 must exist) [-]", lineCount, 8, true, 64, true);
+  requireRange("hullCentreOfGravityZ [m]", hullCentreOfGravityZ, -draft, true, draft, true);
+  requireNonNegative("pitchRadiusOfGyration [m]", pitchRadiusOfGyration);
+  requireNonNegative("pitchAddedMass [kg m^2]", pitchAddedMass);
+  requireRange("surgePitchAddedMass [kg m]", surgePitchAddedMass, -1e20, true, 1e20, true);
+  requireRange("hullPitchStiffness [N m/rad]", hullPitchStiffness, -1e20, true, 1e20, true);
+  if (targetCoupledSurgePeriod && !hasCouplingData())
+    requirePositive("pitchRadiusOfGyration (needed by targetCoupledSurgePeriod, with hullCentreOfGravityZ) [m]",
+                    hasCouplingData() ? 1.0 : 0.0);
+}
+
+Eigen::Vector2d surgePitchPeriods(const ArcticSparMooringDesignInputs& in, double k11, double k15, double k55) {
+  const double m = in.hullMass, zg = in.hullCentreOfGravityZ, r = in.pitchRadiusOfGyration;
+  Eigen::Matrix2d mass, stiffness;
+  mass << m + in.surgeAddedMass(), m * zg + in.surgePitchAddedMass, m * zg + in.surgePitchAddedMass,
+      m * (r * r + zg * zg) + in.pitchAddedMass;
+  stiffness << k11, k15, k15, in.hullPitchStiffness + k55;
+  // generalized symmetric eigenproblem K x = w^2 M x
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> solver(stiffness, mass);
+  const Eigen::Vector2d w2 = solver.eigenvalues();  // ascending: surge (low), pitch (high)
+  if (!(w2(0) > 0)) return {0.0, 0.0};
+  return {2 * M_PI / std::sqrt(w2(0)), 2 * M_PI / std::sqrt(w2(1))};
 }
 
 double ArcticSparMooringDesignInputs::surgeAddedMass() const {
+  if (surgeAddedMassOverride > 0) return surgeAddedMassOverride;
   return surgeAddedMassCoefficient * waterDensity * M_PI * 0.25 * hullDiameter * hullDiameter * draft;
 }
 
@@ -61,6 +86,7 @@ namespace {
 struct Trial {
   LineProperties chain;
   double length = 0, anchorRadius = 0, surgeStiffness = 0, meanOffset = 0, line8Tension = 0;
+  double surgePitchStiffness = 0, pitchStiffness = 0;  // K15, K55 at rest
   MooringSystemConfig config;
 };
 
@@ -103,7 +129,10 @@ Trial evaluate(const ArcticSparMooringDesignInputs& in, double d, double h) {
   MooringSystemConfig statics = c;
   statics.model = MooringModel::QuasiStaticCatenary;
   const MooringSystem system(statics);
-  t.surgeStiffness = system.stiffness(Eigen::Isometry3d::Identity())(0, 0);
+  const Matrix6d k = system.stiffness(Eigen::Isometry3d::Identity());
+  t.surgeStiffness = k(0, 0);
+  t.surgePitchStiffness = 0.5 * (k(0, 4) + k(4, 0));
+  t.pitchStiffness = k(4, 4);
   // mean offset: mooring surge force balances the ice load (surge only), Newton with the secant slope
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   double x = in.meanIceLoad / t.surgeStiffness;
@@ -134,7 +163,11 @@ ArcticSparMooringDesign designArcticSparMooring(const ArcticSparMooringDesignInp
   double h = std::max(in.line8TensionTarget - wGuess * (in.fairleadZ + in.waterDepth), 0.2 * in.line8TensionTarget);
   auto residual = [&](double dd, double hh) {
     const Trial t = evaluate(in, dd, hh);
-    return Eigen::Vector2d(t.surgeStiffness / out.surgeStiffnessTarget - 1, t.line8Tension / in.line8TensionTarget - 1);
+    const double first =
+        in.targetCoupledSurgePeriod
+            ? surgePitchPeriods(in, t.surgeStiffness, t.surgePitchStiffness, t.pitchStiffness)(0) / in.surgePeriod - 1
+            : t.surgeStiffness / out.surgeStiffnessTarget - 1;
+    return Eigen::Vector2d(first, t.line8Tension / in.line8TensionTarget - 1);
   };
   Eigen::Vector2d r = residual(d, h);
   int it = 0;
@@ -166,6 +199,11 @@ ArcticSparMooringDesign designArcticSparMooring(const ArcticSparMooringDesignInp
   out.horizontalPretension = h;
   out.surgeStiffness = t.surgeStiffness;
   out.surgePeriodEstimate = 2 * M_PI * std::sqrt((in.hullMass + in.surgeAddedMass()) / t.surgeStiffness);
+  if (in.hasCouplingData()) {
+    const Eigen::Vector2d periods = surgePitchPeriods(in, t.surgeStiffness, t.surgePitchStiffness, t.pitchStiffness);
+    out.coupledSurgePeriod = periods(0);
+    out.coupledPitchPeriod = periods(1);
+  }
   out.meanOffset = t.meanOffset;
   out.line8TensionAtMeanOffset = t.line8Tension;
   out.config = t.config;
@@ -218,6 +256,10 @@ std::string ArcticSparMooringDesign::report() const {
   line("  mean ice load %.4g N in +x -> mean offset %.3f m; line 8 tension %.4g N (target %.4g N), line 1 %.4g N",
        in.meanIceLoad, meanOffset, line8TensionAtMeanOffset, in.line8TensionTarget, line1TensionAtMeanOffset);
   line("  line 8 grounded length at the mean offset %.1f m", groundedLengthLine8AtMeanOffset);
+  if (coupledSurgePeriod > 0)
+    line("  coupled surge-pitch periods (hull zG = %.2f m, r55 = %.1f m): surge %.2f s, pitch %.2f s%s",
+         in.hullCentreOfGravityZ, in.pitchRadiusOfGyration, coupledSurgePeriod, coupledPitchPeriod,
+         in.targetCoupledSurgePeriod ? " (coupled surge period targeted)" : "");
   s << "  6x6 stiffness at rest [N/m, N, N m/rad] (surge sway heave roll pitch yaw):\n";
   for (int i = 0; i < 6; ++i) {
     s << "   ";

@@ -26,6 +26,7 @@ struct ArcticSparMooringDesignInputs {
   double hullDiameter = 36.0;                 // lower cylinder [m]
   double draft = 204.0;                       // [m]
   double surgeAddedMassCoefficient = 1.0;     // strip theory Ca [-]
+  double surgeAddedMassOverride = 0.0;        // A11 from the hull model [kg] (0: Ca rho pi R^2 draft)
   // environment
   double waterDepth = 320.0;                  // [m]
   double waterDensity = 1025.0;               // [kg/m^3]
@@ -46,10 +47,22 @@ struct ArcticSparMooringDesignInputs {
   double normalAddedMassCoefficient = 1.0;    // [-]
   double tangentialAddedMassCoefficient = 0.5;// [-]
   double internalDampingRatio = 0.8;          // MoorDyn -zeta [-]
+  // Optional surge-pitch coupling (from the hull design; all zero: not evaluated). With them the
+  // design reports the coupled surge and pitch periods of det(K - w^2 M) = 0 about the reference
+  // point, M = [[m + A11, m zG + A15], [m zG + A15, m (r55^2 + zG^2) + A55]],
+  // K = [[K11, K15], [K51, C55 + K55]] with the mooring's own K11, K15, K55; and, if
+  // targetCoupledSurgePeriod, hits surgePeriod with the coupled surge mode instead of M + A11 alone.
+  double hullCentreOfGravityZ = 0.0;          // zG below still water [m] (0: no coupling data)
+  double pitchRadiusOfGyration = 0.0;         // about the CG [m]
+  double surgePitchAddedMass = 0.0;           // A15 about the reference point [kg m]
+  double pitchAddedMass = 0.0;                // A55 about the reference point [kg m^2]
+  double hullPitchStiffness = 0.0;            // C55 of buoyancy and weight, without the mooring [N m/rad]
+  bool targetCoupledSurgePeriod = false;
 
   void validate() const;
-  double surgeAddedMass() const;              // A11 = Ca rho pi R^2 draft [kg]
+  double surgeAddedMass() const;              // A11 = Ca rho pi R^2 draft, or the override [kg]
   double surgeStiffnessTarget() const;        // (M + A11)(2 pi / T)^2 [N/m]
+  bool hasCouplingData() const { return hullCentreOfGravityZ != 0.0 && pitchRadiusOfGyration > 0.0; }
 };
 
 struct ArcticSparMooringDesign {
@@ -69,6 +82,8 @@ struct ArcticSparMooringDesign {
   double line1TensionAtMeanOffset = 0.0;      // the down-drift line [N]
   double groundedLengthLine8AtMeanOffset = 0.0;  // [m]
   Matrix6d stiffnessAtRest = Matrix6d::Zero();   // 6x6 at rest [N/m, N, N m/rad]
+  double coupledSurgePeriod = 0.0;            // surge-pitch eigenproblem (0: no coupling data) [s]
+  double coupledPitchPeriod = 0.0;            // [s]
   int newtonIterations = 0;
   MooringSystemConfig config;                 // lumped-mass model, fairleads in the hull frame
 
@@ -84,6 +99,9 @@ std::unique_ptr<MooringSystem> makeArcticSparMooring(const ArcticSparMooringDesi
                                                      MooringModel model = MooringModel::LumpedMass,
                                                      const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity(),
                                                      double settleDuration = 60.0);
+
+// Coupled surge and pitch periods {surge, pitch} for mooring stiffness K11, K15 (= K51), K55 [s].
+Eigen::Vector2d surgePitchPeriods(const ArcticSparMooringDesignInputs& inputs, double k11, double k15, double k55);
 
 // Studless chain of nominal diameter d [m] with the inputs' coefficients.
 LineProperties studlessChain(double nominalDiameter, const ArcticSparMooringDesignInputs& inputs);

@@ -1,15 +1,10 @@
 #include "mooring/line_properties.h"
 
 #include <cmath>
-#include <limits>
 
 #include "ice/validation.h"
 
 namespace icebond::mooring {
-
-namespace {
-constexpr double kHuge = std::numeric_limits<double>::max();
-}
 
 void LineProperties::validate() const {
   const std::string p = "line type '" + name + "' ";
@@ -49,7 +44,6 @@ void MooringEnvironment::validate() const {
   requirePositive("seabedTangentialStiffness [Pa/m]", seabedTangentialStiffness);
   requirePositive("frictionDamping [N s/m]", frictionDamping);
   requireRange("staticDynamicFrictionScale [-]", staticDynamicFrictionScale, 0.0, false, 100.0, true);
-  (void)kHuge;
 }
 
 }  // namespace icebond::mooring

@@ -55,3 +55,44 @@ TEST(MooringArcticSpar, SettledLumpedMassLinesCarryTheDesignPretension) {
   EXPECT_NEAR(-w(2), d.verticalLoadOnHull, 0.01 * d.verticalLoadOnHull);
   EXPECT_LT(w.head<2>().norm(), 1e-4 * d.pretension);
 }
+
+namespace {
+// The hull design's numbers as its own scene prints them for the mooring vertical load of this
+// design (icebond run free-decay ... --set mooring-vertical-load=3.969e7; docs/hydro.md):
+ArcticSparMooringDesignInputs withHullCoupling() {
+  ArcticSparMooringDesignInputs in;
+  in.hullMass = 2.09453e8;                    // rho V - F_v / g
+  in.surgeAddedMassOverride = 2.13501e8;      // strip theory incl. the cone
+  in.hullCentreOfGravityZ = -121.034;
+  in.pitchRadiusOfGyration = 61.0;
+  in.surgePitchAddedMass = -2.17101e10;
+  in.pitchAddedMass = 2.95249e12;
+  in.hullPitchStiffness = 4.01944e10 - 70.0 * 3.969e7;  // C55 without the mooring's -zf F_v term
+  return in;
+}
+}  // namespace
+
+TEST(MooringArcticSpar, CoupledSurgePitchPeriodsAgreeWithTheHullDesignAndCanBeTargeted) {
+  ArcticSparMooringDesignInputs in = withHullCoupling();
+  // cross-check of the eigenproblem with the hull design's own stand-in: a point spring
+  // k = 227,410 N/m at z = -70 m (K15 = k zf, K55 = k zf^2, plus the -zf F_v term) gives 272.3 s and 39.0 s
+  const double k = 227410.2347, zf = -70.0;
+  ArcticSparMooringDesignInputs spring = in;
+  spring.hullPitchStiffness = 4.01944e10;
+  const Eigen::Vector2d standIn = surgePitchPeriods(spring, k, k * zf, k * zf * zf);
+  EXPECT_NEAR(standIn(0), 272.3, 0.002 * 272.3);
+  EXPECT_NEAR(standIn(1), 39.0, 0.002 * 39.0);
+  // the catenary design with the simple target, evaluated coupled
+  const ArcticSparMooringDesign simple = designArcticSparMooring(in);
+  // and designed for the coupled surge period
+  in.targetCoupledSurgePeriod = true;
+  const ArcticSparMooringDesign coupled = designArcticSparMooring(in);
+  std::printf("coupled periods: simple target surge %.2f s pitch %.2f s (K11 %.0f N/m); coupled target surge %.2f s "
+              "pitch %.2f s (K11 %.0f N/m, chain %.1f mm, line 8 %.4g N)\n",
+              simple.coupledSurgePeriod, simple.coupledPitchPeriod, simple.surgeStiffness, coupled.coupledSurgePeriod,
+              coupled.coupledPitchPeriod, coupled.surgeStiffness, 1000 * coupled.chainNominalDiameter,
+              coupled.line8TensionAtMeanOffset);
+  EXPECT_NEAR(simple.coupledSurgePeriod, 272.3, 0.03 * 272.3);  // the free-decay tolerance
+  EXPECT_NEAR(coupled.coupledSurgePeriod, 272.3, 1e-4 * 272.3);
+  EXPECT_NEAR(coupled.line8TensionAtMeanOffset, 3.33e6, 1e-4 * 3.33e6);
+}
