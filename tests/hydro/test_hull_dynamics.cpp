@@ -92,6 +92,7 @@ TEST(HullDynamics, HeavePeriodOfFloatingCylinder) {
     EXPECT_NEAR(e.dampingRatio, 0.0, 1e-3);
     RecordProperty(nonlinear ? "heave_period_nonlinear_s" : "heave_period_linear_s",
                    std::to_string(e.period));
+    RecordProperty("heave_period_expected_s", std::to_string(expected));
     // heave only: nothing else moves
     for (const auto& x : rec.x) EXPECT_NEAR(x(4), 0.0, 1e-9);
   }
@@ -123,6 +124,9 @@ TEST(HullDynamics, PitchPeriodFromMetacentricHeight) {
     const DecayEstimate e = estimateDecay(rec.t, rec.dof(4), 0.0);
     ASSERT_TRUE(e.valid());
     EXPECT_NEAR(e.period, expected, 0.01 * expected) << (nonlinear ? "nonlinear" : "linear");
+    RecordProperty(nonlinear ? "pitch_period_nonlinear_s" : "pitch_period_linear_s",
+                   std::to_string(e.period));
+    RecordProperty("pitch_period_expected_s", std::to_string(expected));
     for (const auto& x : rec.x) EXPECT_NEAR(x(0), 0.0, 1e-12);
   }
 }
@@ -184,6 +188,8 @@ TEST(HullDynamics, CoupledSurgePitchMatchesIndependentLinearSolution) {
     err0 = std::max(err0, std::abs(rec.x[n](0) - y(0)));
     err4 = std::max(err4, std::abs(rec.x[n](4) - y(1)));
   }
+  RecordProperty("surge_error_relative", std::to_string(err0 / maxRef0));
+  RecordProperty("pitch_error_relative", std::to_string(err4 / maxRef4));
   EXPECT_LT(err0, 0.005 * maxRef0) << "surge error " << err0 << " m of " << maxRef0;
   EXPECT_LT(err4, 0.005 * maxRef4) << "pitch error " << err4 << " rad of " << maxRef4;
   // the coupling matters: with A15 and m zG dropped the answer is far off (the test can fail)

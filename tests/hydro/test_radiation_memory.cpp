@@ -59,6 +59,7 @@ TEST(HullRetardationFunction, GaussianDampingMatchesAnalyticTransform) {
   double worst = 0.0;
   for (std::size_t i = 0; i < k.size(); ++i)
     worst = std::max(worst, std::abs(k.sample(i)(2, 2) - gaussK(i * 0.05)));
+  RecordProperty("K_worst_relative", std::to_string(worst / gaussK(0.0)));
   EXPECT_LT(worst, 1e-3 * gaussK(0.0)) << "worst |K - K_exact| = " << worst;
   EXPECT_EQ(k.sample(10)(0, 0), 0.0);
   // a coarse WAMIT-like grid (dw = 0.05) is not aliased: K stays small where the exact K is ~0
@@ -105,6 +106,10 @@ TEST(HullRadiationMemory, ForcedHarmonicMotionRecoversFrequencyCoefficients) {
     const double bMeasured = -2 * cs / span / (a * omega);
     const double aMeasured = 2 * sn / span / (a * omega * omega);
     const double bExact = gaussB(omega), aExact = gaussAminusAinf(omega);
+    RecordProperty("B_error_w" + std::to_string(omega), std::to_string(bMeasured / bExact - 1));
+    RecordProperty("A_error_w" + std::to_string(omega),
+                   std::to_string((aMeasured - aExact) /
+                                  (std::abs(omega - kW0) > 1e-9 ? std::abs(aExact) : bExact / omega)));
     EXPECT_NEAR(bMeasured, bExact, 0.02 * bExact) << "omega " << omega;
     const double aScale = std::abs(omega - kW0) > 1e-9 ? std::abs(aExact) : bExact / omega;
     EXPECT_NEAR(aMeasured, aExact, 0.02 * aScale) << "omega " << omega;

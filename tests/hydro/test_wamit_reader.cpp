@@ -11,6 +11,7 @@
 
 #include "hydro/added_mass.h"
 #include "hydro/hull_profile.h"
+#include "hydro/radiation_memory.h"
 #include "hydro/wamit_reader.h"
 
 using namespace icebond::hydro;
@@ -160,4 +161,34 @@ TEST(HullWamitReader, Oc3GeometryAgreesWithStripTheory) {
   EXPECT_NEAR(a(0, 0), r.addedMassInfinite(0, 0), 0.07 * r.addedMassInfinite(0, 0));
   EXPECT_NEAR(a(0, 4), r.addedMassInfinite(0, 4), 0.07 * std::abs(r.addedMassInfinite(0, 4)));
   EXPECT_NEAR(a(4, 4), r.addedMassInfinite(4, 4), 0.10 * r.addedMassInfinite(4, 4));
+}
+
+// Causality check of the real OC3 data through our Cummins transform (Kramers–Kronig): the kernel K(t)
+// built from WAMIT's B(omega) (0.05..5 rad/s, 60 s memory at 0.02 s) gives back, by Ogilvie's
+// relations, WAMIT's own B(omega) and A(omega) - A(inf) for surge, heave and pitch: within 1 % of the
+// peak value in heave and pitch and 3 % in surge (measured 0.2-0.7 % and 2.6 %; the surge B is still
+// large at the 5 rad/s end of the table, where the transform truncates it).
+TEST(HullWamitReader, Oc3RadiationKernelReproducesWamitCoefficients) {
+  const WamitRadiation r = readWamitRadiation(kOc3 / "Spar.1");
+  const RetardationFunction k = RetardationFunction::fromDamping(r.frequencies, r.damping, 0.02, 60.0);
+  for (int dof : {0, 2, 4}) {
+    double bPeak = 0, aPeak = 0;
+    for (std::size_t f = 0; f < r.frequencies.size(); ++f) {
+      bPeak = std::max(bPeak, r.damping[f](dof, dof));
+      aPeak = std::max(aPeak, std::abs(r.addedMass[f](dof, dof) - r.addedMassInfinite(dof, dof)));
+    }
+    double bWorst = 0, aWorst = 0;
+    for (std::size_t f = 4; f < r.frequencies.size(); f += 5) {
+      const double w = r.frequencies[f];
+      bWorst = std::max(bWorst, std::abs(k.damping(w)(dof, dof) - r.damping[f](dof, dof)) / bPeak);
+      aWorst = std::max(aWorst, std::abs(k.addedMassMinusInfinite(w)(dof, dof) -
+                                         (r.addedMass[f](dof, dof) - r.addedMassInfinite(dof, dof))) /
+                                    aPeak);
+    }
+    const double tol = dof == 0 ? 0.03 : 0.01;
+    EXPECT_LT(bWorst, tol) << "dof " << dof;
+    EXPECT_LT(aWorst, tol) << "dof " << dof;
+    RecordProperty("B_worst_dof" + std::to_string(dof), std::to_string(bWorst));
+    RecordProperty("A_worst_dof" + std::to_string(dof), std::to_string(aWorst));
+  }
 }
