@@ -15,27 +15,28 @@ std::string lineLabel(int index) { return "line " + std::to_string(index + 1) + 
 
 }  // namespace
 
+void MooringLineDefinition::validate(const MooringEnvironment& environment, const Eigen::Isometry3d& pose,
+                                     const std::string& p) const {
+  const double zb = environment.seabedLevel();
+  properties.validate();
+  requirePositive(p + "unstretchedLength [m]", unstretchedLength);
+  requireRange(p + "segmentCount [-]", segmentCount, 1, true, 100000, true);
+  requireRange(p + "anchor z [m]", anchor.z(), zb - 1e-9 * environment.waterDepth, true, 0.0, true);
+  const Eigen::Vector3d f = pose * fairlead;
+  requireRange(p + "fairlead z (world, hull at its initial pose) [m]", f.z(), zb, false,
+               std::numeric_limits<double>::max(), true);
+  if (!(failure.time > 0)) requirePositive(p + "failure time [s]", failure.time);
+  if (!(failure.tension > 0)) requirePositive(p + "failure tension [N]", failure.tension);
+  requirePositive(p + "submerged weight per length [N/m]",
+                  properties.submergedWeightPerLength(environment.waterDensity, environment.gravity));
+}
+
 void MooringSystemConfig::validate(const Eigen::Isometry3d& pose) const {
   environment.validate();
   if (lines.empty()) throw ParameterError("parameter 'lines' = 0 lines is out of range: allowed [1, inf)");
   requireNonNegative("maximumLineTimeStep [s]", maximumLineTimeStep);
   requireRange("catenarySeabedFrictionCoefficient [-]", catenarySeabedFrictionCoefficient, 0.0, true, 10.0, true);
-  const double zb = environment.seabedLevel();
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const auto& l = lines[i];
-    const std::string p = lineLabel(static_cast<int>(i));
-    l.properties.validate();
-    requirePositive(p + "unstretchedLength [m]", l.unstretchedLength);
-    requireRange(p + "segmentCount [-]", l.segmentCount, 1, true, 100000, true);
-    requireRange(p + "anchor z [m]", l.anchor.z(), zb - 1e-9 * environment.waterDepth, true, 0.0, true);
-    const Eigen::Vector3d f = pose * l.fairlead;
-    requireRange(p + "fairlead z (world, hull at its initial pose) [m]", f.z(), zb, false,
-                 std::numeric_limits<double>::max(), true);
-    if (!(l.failure.time > 0)) requirePositive(p + "failure time [s]", l.failure.time);
-    if (!(l.failure.tension > 0)) requirePositive(p + "failure tension [N]", l.failure.tension);
-    requirePositive(p + "submerged weight per length [N/m]",
-                    l.properties.submergedWeightPerLength(environment.waterDensity, environment.gravity));
-  }
+  for (std::size_t i = 0; i < lines.size(); ++i) lines[i].validate(environment, pose, lineLabel(static_cast<int>(i)));
 }
 
 MooringSystem::MooringSystem(MooringSystemConfig config, const Eigen::Isometry3d& initialPose)

@@ -35,6 +35,9 @@ struct MooringLineDefinition {
   Eigen::Vector3d anchor = Eigen::Vector3d::Zero();   // world frame [m]
   Eigen::Vector3d fairlead = Eigen::Vector3d::Zero(); // hull frame, relative to the reference point [m]
   LineFailure failure;
+
+  // Checks the line against the environment with the hull at `pose`; `label` prefixes messages.
+  void validate(const MooringEnvironment& environment, const Eigen::Isometry3d& pose, const std::string& label) const;
 };
 
 enum class MooringModel { LumpedMass, QuasiStaticCatenary };
