@@ -104,7 +104,9 @@ btRigidBody& IceWorld::createBody(std::unique_ptr<btCollisionShape> shape, BodyK
   info.m_startWorldTransform = pose;
   auto body = std::make_unique<btRigidBody>(info);
   if (kind == BodyKind::Kinematic) {
-    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    // mass 0 made it static; a kinematic body is moved by its owner and has a velocity
+    body->setCollisionFlags((body->getCollisionFlags() & ~btCollisionObject::CF_STATIC_OBJECT) |
+                            btCollisionObject::CF_KINEMATIC_OBJECT);
     body->setActivationState(DISABLE_DEACTIVATION);
   } else if (kind == BodyKind::Dynamic) {
     body->setActivationState(DISABLE_DEACTIVATION);  // ice pushes it; Bullet must not put it to sleep
@@ -271,12 +273,16 @@ void IceWorld::step() {
   m_particles.integrate(dt);
   for (auto& p : m_participants) p->integrate(*this, dt);
   lap(PhaseTimings::Integrate);
+  // kinematic bodies (Bullet keeps some of them out of its non-static list): velocity from the move
+  for (int k = 0; k < m_collisionObjects.size(); ++k) {
+    btRigidBody* body = btRigidBody::upcast(m_collisionObjects[k]);
+    if (body && body->isKinematicObject() &&
+        std::find(m_external.begin(), m_external.end(), body) == m_external.end())
+      body->saveKinematicState(dt);
+  }
   for (int k = 0; k < m_nonStaticRigidBodies.size(); ++k) {
     btRigidBody* body = m_nonStaticRigidBodies[k];
-    if (body->isKinematicObject()) {
-      if (std::find(m_external.begin(), m_external.end(), body) == m_external.end()) body->saveKinematicState(dt);
-      continue;
-    }
+    if (body->isStaticOrKinematicObject()) continue;
     // the world applies and clears external forces in every internal step (DESIGN.md section 1)
     body->clearForces();
     body->applyGravity();

@@ -81,6 +81,13 @@ class IceWorld : private detail::BulletCore, public btDiscreteDynamicsWorld {
   // given, to ice contact. Mass is ignored for static/kinematic bodies.
   btRigidBody& createBody(std::unique_ptr<btCollisionShape> shape, BodyKind kind, double mass,
                           const btTransform& pose, const ice::Material* iceMaterial);
+  // Keeps a shape alive as long as the world (children of compound shapes); returns it.
+  template <class Shape>
+  Shape& ownShape(std::unique_ptr<Shape> shape) {
+    Shape& ref = *shape;
+    m_ownedShapes.push_back(std::move(shape));
+    return ref;
+  }
   // Registers an existing body (already in this world) for ice contact; returns its ice index.
   int registerIceContact(btRigidBody& body, const ice::Material& material);
   // Bodies whose pose and velocity a participant sets (Bullet neither integrates them nor derives

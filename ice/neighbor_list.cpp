@@ -102,16 +102,18 @@ void NeighborList::build(const std::vector<Eigen::Vector3d>& position, const std
   m_wrap[2] = false;
   if (box.periodicX) { lo.x() = box.lower.x(); hi.x() = box.upper.x(); }
   if (box.periodicY) { lo.y() = box.lower.y(); hi.y() = box.upper.y(); }
-  double cell = minCell;
-  // keep the dense grid at most ~4 cells per particle (flat sheets spread over kilometres)
-  for (int attempt = 0; attempt < 64; ++attempt) {
+  // keep the dense grid at most ~4 cells per particle (flat sheets spread over kilometres,
+  // scattered particles): coarsen the open axes only, periodic axes keep their cell size
+  double openCell = minCell;
+  for (int attempt = 0; attempt < 200; ++attempt) {
     double cells = 1.0;
-    for (int d = 0; d < 3; ++d) cells *= std::floor((hi[d] - lo[d]) / cell) + 1.0;
+    for (int d = 0; d < 3; ++d) cells *= std::floor((hi[d] - lo[d]) / (m_wrap[d] ? minCell : openCell)) + 1.0;
     if (cells <= 4.0 * double(n) + 64.0) break;
-    cell *= 1.25;
+    openCell *= 1.25;
   }
   for (int d = 0; d < 3; ++d) {
     const double extent = hi[d] - lo[d];
+    const double cell = m_wrap[d] ? minCell : openCell;
     if (m_wrap[d]) {
       m_cells[d] = int(std::floor(extent / cell));
       if (m_cells[d] < 3)

@@ -20,6 +20,7 @@ void WaterConfig::validate() const {
 
 void ParticleSystemConfig::validate() const {
   if (!gravity.allFinite()) throw ParameterError("parameter 'gravity' is not finite");
+  requirePositive("speed limit", speedLimit);
   water.validate();
   periodic.validate();
 }
@@ -304,13 +305,16 @@ std::uint64_t ParticleSystem::stateHash() const {
 }
 
 void ParticleSystem::checkFinite(double time) const {
+  const double limit2 = m_config.speedLimit * m_config.speedLimit;
   for (std::size_t i = 0; i < m_store.size(); ++i) {
-    if (!m_store.position[i].allFinite() || !m_store.velocity[i].allFinite() ||
-        !m_store.angularVelocity[i].allFinite()) {
+    const bool finite = m_store.position[i].allFinite() && m_store.velocity[i].allFinite() &&
+                        m_store.angularVelocity[i].allFinite();
+    if (!finite || m_store.velocity[i].squaredNorm() > limit2) {
       std::ostringstream s;
-      s << "simulation became non-finite at t = " << time << " s: particle " << i << " position ("
-        << m_store.position[i].transpose() << ") velocity (" << m_store.velocity[i].transpose()
-        << "); the time step is probably too large for the contact stiffness (see the time-step advice)";
+      s << "simulation became " << (finite ? "unstable" : "non-finite") << " at t = " << time << " s: particle " << i
+        << " position (" << m_store.position[i].transpose() << ") m, velocity (" << m_store.velocity[i].transpose()
+        << ") m/s" << (finite ? " exceeds the speed limit of " + std::to_string(m_config.speedLimit) + " m/s" : "")
+        << "; the time step is probably too large for the contact stiffness (see the time-step advice)";
       throw std::runtime_error(s.str());
     }
   }

@@ -25,6 +25,7 @@ struct ParticleSystemConfig {
   PeriodicBox periodic;
   double skin = -1.0;  // Verlet skin [m]; < 0 picks 0.1 * the mean particle radius
   RestitutionModel restitutionModel = RestitutionModel::ExactHertz;
+  double speedLimit = 1000.0;  // [m/s] no ice particle moves this fast: above it the run has blown up
 
   void validate() const;
 };
@@ -85,7 +86,8 @@ class ParticleSystem {
   TimeStepAdvice timeStepAdvice(double referenceSpeed) const;
   // FNV-1a hash of positions, velocities and angular velocities (bitwise).
   std::uint64_t stateHash() const;
-  // Throws std::runtime_error naming the first particle with a non-finite state.
+  // Throws std::runtime_error naming the first particle with a non-finite state or a speed above
+  // config().speedLimit (a blown-up run that is still finite).
   void checkFinite(double time) const;
 
   // Particle count per thread loop below which OpenMP is not used.

@@ -13,7 +13,7 @@
 
 namespace icebond::scenes {
 
-ImpactResult runImpact(const ImpactSetup& s, const std::string& csvPath) {
+ImpactResult runImpact(const ImpactSetup& s, const std::string& csvPath, int vtkEvery, const std::string& vtkDir) {
   requirePositive("radius", s.radius);
   requirePositive("speed", s.approachSpeed);
   requirePositive("dt", s.timeStep);
@@ -66,6 +66,8 @@ ImpactResult runImpact(const ImpactSetup& s, const std::string& csvPath) {
       vt = st.velocity[0].y() - st.velocity[1].y();
     }
   };
+  std::optional<VtkSeriesWriter> vtk;
+  if (vtkEvery > 0) vtk.emplace(vtkDir);
   double prevOverlap = 0, vn = 0, vt = 0, t0 = -1, t1 = -1;
   measure(prevOverlap, vn, vt);
   const double limit = 20.0 * r.hertzContactDuration + 4 * gap / s.approachSpeed;
@@ -78,6 +80,7 @@ ImpactResult runImpact(const ImpactSetup& s, const std::string& csvPath) {
     r.maxOverlap = std::max(r.maxOverlap, overlap);
     r.maxNormalForce = std::max(r.maxNormalForce, fn);
     if (csv) csv->row({world.time(), overlap, vn, fn, vt});
+    if (vtk && world.stepCount() % std::uint64_t(vtkEvery) == 0) vtk->write(world.time(), ps.store());
     // crossing times by linear interpolation between steps
     if (prevOverlap <= 0 && overlap > 0 && t0 < 0)
       t0 = tPrev + (world.time() - tPrev) * (-prevOverlap) / (overlap - prevOverlap);
@@ -112,6 +115,7 @@ int runImpactScene(const RunContext& ctx) {
   const Parameters& p = ctx.params;
   ImpactSetup s;
   s.sphereOnPlane = p.getText("mode") == "sphere-plane";
+  if (ctx.log) *ctx.log << "impact: time series sampled every step; --vtk-every N writes a snapshot every N steps\n";
   s.radius = p.getReal("radius");
   s.approachSpeed = p.getReal("speed");
   s.tangentialSpeed = p.getReal("tangential-speed");
@@ -120,7 +124,7 @@ int runImpactScene(const RunContext& ctx) {
   s.sphere = readMaterial(p, "ice", "ice");
   s.plane = readMaterial(p, "plane", "plane");
   s.restitutionModel = readRestitutionModel(p);
-  const ImpactResult r = runImpact(s, (ctx.outDir / "timeseries.csv").string());
+  const ImpactResult r = runImpact(s, (ctx.outDir / "timeseries.csv").string(), ctx.vtkEvery, ctx.outDir.string());
   SummaryWriter sum(ctx.outDir / "summary.ini", "IceBond impact scene results");
   sum.add("contact_duration_s", r.contactDuration, "measured (overlap > 0)");
   sum.add("hertz_contact_duration_s", r.hertzContactDuration, "Hertz theory 2.868 (m*^2/(R* Y*^2 v0))^(1/5)");

@@ -30,6 +30,8 @@ struct ImpactResult {
 };
 
 // Runs the impact; when csvPath is non-empty writes the time series there.
-ImpactResult runImpact(const ImpactSetup& setup, const std::string& csvPath = "");
+// With vtkEvery > 0 also writes particle snapshots every vtkEvery steps into vtkDir.
+ImpactResult runImpact(const ImpactSetup& setup, const std::string& csvPath = "", int vtkEvery = 0,
+                       const std::string& vtkDir = "");
 
 }  // namespace icebond::scenes

@@ -1,6 +1,7 @@
 // IceWorld: particles against ordinary Bullet bodies (reaction onto the body, momentum
 // conservation), friction on an incline against rigid-body theory, determinism.
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
 #include <gtest/gtest.h>
 
@@ -102,4 +103,64 @@ TEST(IceWorld, FreeSphereRollsAndSlidesAboveLimit) {
   const double expected = g * (std::sin(theta) - 0.3 * std::cos(theta));
   EXPECT_NEAR(slopeAcceleration(55.0, 0.3, false, &slip), expected, 0.02 * expected);
   EXPECT_GT(slip, 0.1);
+}
+
+TEST(IceWorld, MovingKinematicPlaneLaunchesRestingSphere) {
+  // Galilean check: a plane rising at u hits a sphere at rest; in the plane's frame this is an
+  // impact at speed u, so the sphere leaves at (1 + e) u.
+  IceWorldConfig c;
+  c.timeStep = 1e-5;
+  c.particles.gravity.setZero();
+  IceWorld world(c);
+  ice::Material ice = ice::defaultIce();
+  ice.restitution = 0.5;
+  world.particles().setMaterial(0, ice);
+  btTransform pose;
+  pose.setIdentity();
+  pose.setOrigin(btVector3(0, 0, -0.01));
+  btRigidBody& plane = world.createBody(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0),
+                                        BodyKind::Kinematic, 0, pose, &ice);
+  world.particles().addParticle({0, 0, 0.38}, 0.38);
+  const double u = 0.5;
+  for (int k = 0; k < 4000; ++k) {
+    btTransform t = plane.getWorldTransform();
+    t.setOrigin(btVector3(0, 0, -0.01 + u * (world.time() + c.timeStep)));
+    plane.getMotionState() ? plane.getMotionState()->setWorldTransform(t) : plane.setWorldTransform(t);
+    world.step();
+    if (world.particles().store().position[0].z() - 0.38 > plane.getWorldTransform().getOrigin().z() + 0.05) break;
+  }
+  EXPECT_NEAR(plane.getLinearVelocity().z(), u, 1e-9) << "kinematic velocity from the pose change";
+  EXPECT_NEAR(world.particles().store().velocity[0].z(), (1.0 + 0.5) * u, 0.02 * 1.5 * u);
+}
+
+TEST(IceWorld, CompoundShapeChildrenEachTouchIce) {
+  // a compound of two boxes; a sphere resting on each child feels its own face
+  IceWorldConfig c;
+  c.timeStep = 5e-5;
+  IceWorld world(c);
+  auto compound = std::make_unique<btCompoundShape>();
+  btBoxShape& left = world.ownShape(std::make_unique<btBoxShape>(btVector3(1, 1, 0.5)));
+  btBoxShape& right = world.ownShape(std::make_unique<btBoxShape>(btVector3(1, 1, 0.5)));
+  btTransform tl, tr, pose;
+  tl.setIdentity();
+  tl.setOrigin(btVector3(-2, 0, 0));
+  tr.setIdentity();
+  tr.setOrigin(btVector3(2, 0, 1.0));  // the right box sits 1 m higher
+  compound->addChildShape(tl, &left);
+  compound->addChildShape(tr, &right);
+  pose.setIdentity();
+  const ice::Material ice = ice::defaultIce();
+  btRigidBody& body = world.createBody(std::move(compound), BodyKind::Static, 0, pose, &ice);
+  world.particles().addParticle({-2, 0, 0.5 + 0.38}, 0.38);
+  world.particles().addParticle({2, 0, 1.5 + 0.38}, 0.38);
+  for (int k = 0; k < 20000; ++k) world.step();  // 1 s: settle on the faces
+  const auto& st = world.particles().store();
+  const double m = st.mass[0];
+  // static Hertz overlap under the weight: m g = (4/3) Y* sqrt(R) delta^1.5
+  const double effY = ice.youngsModulus / (2 * (1 - ice.poissonRatio * ice.poissonRatio));
+  const double delta = std::pow(m * 9.80665 / ((4.0 / 3.0) * effY * std::sqrt(0.38)), 2.0 / 3.0);
+  EXPECT_NEAR(st.position[0].z(), 0.5 + 0.38 - delta, 1e-6);
+  EXPECT_NEAR(st.position[1].z(), 1.5 + 0.38 - delta, 1e-6);
+  EXPECT_NEAR(world.iceWrench(body).force.z(), -2 * m * 9.80665, 1e-3 * m * 9.80665);
+  EXPECT_EQ(world.iceContactCount(body), 2u);
 }

@@ -110,6 +110,22 @@ TEST(Cli, MalformedConfigNamesTheLine) {
   fs::remove_all(dir);
 }
 
+TEST(Cli, NonFiniteRunStopsWithDiagnosticAndKeepsOutputs) {
+  // dt = 5e-3 s is 20 x the Rayleigh step: the Hertz contacts blow up
+  const fs::path out = tempDir("nan");
+  const Result r = cli("run granular-bed --out " + out.string() +
+                       " --set particles=300 --set dt=5e-3 --set duration=20 --set output-interval=0.05 -q");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("simulation became"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("warning: dt"), std::string::npos) << "the time-step advice should have warned";
+  std::ifstream csv(out / "timeseries.csv");
+  std::string line;
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_GE(rows, 2) << "header and the samples before the blow-up are kept";
+  fs::remove_all(out);
+}
+
 TEST(Cli, BenchPrintsParticleStepsPerSecondLast) {
   const Result r = cli("bench granular-bed --particles 1200 --steps 20 --threads 1");
   ASSERT_EQ(r.code, 0) << r.output;
