@@ -211,6 +211,14 @@ int runDecay(const RunContext& ctx) {
     previousX = x;
   }
   progress.finish(t);
+  if (lumped) {
+    CsvWriter nodes(ctx.outDir / "line_nodes_final.csv", {"line", "node", "x_m", "y_m", "z_m"});
+    for (int i = 0; i < system->lineCount(); ++i)
+      for (int n = 0; n < system->line(i).nodeCount(); ++n) {
+        const Eigen::Vector3d& r = system->line(i).nodePosition(n);
+        nodes.row({double(i + 1), double(n), r.x(), r.y(), r.z()});
+      }
+  }
   double period = 0;
   if (upCrossings.size() >= 2) period = (upCrossings.back() - upCrossings.front()) / (upCrossings.size() - 1);
   SummaryWriter sum(ctx.outDir / "summary.ini", "IceBond mooring-surge-decay: rigid surge mass on the Arctic Spar mooring");
