@@ -10,7 +10,7 @@ dpkg-query -W -f='${Status}' liggghts 2>/dev/null | grep -q "install ok installe
   { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq liggghts; }
 work="$(mktemp -d)"
 cp "$root/bench/liggghts/in.granular_bed" "$work/"
-python3 "$root/bench/liggghts/make_granular_bed_data.py" "$n" "$work/granular_bed.data"
+/usr/bin/python3 "$root/bench/liggghts/make_granular_bed_data.py" "$n" "$work/granular_bed.data"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 for t in 1 2; do
   ice=$("${BUILD_DIR:-$root/build}/icebond" bench granular-bed --particles "$n" --steps "$steps" --threads "$t" | tail -1)
@@ -18,7 +18,7 @@ for t in 1 2; do
      else mpirun --allow-run-as-root --oversubscribe -np "$t" liggghts -in in.granular_bed -var steps "$steps" -log log.$t; fi) >/dev/null
   loop=$(grep "Loop time" "$work/log.$t" | tail -1)
   secs=$(echo "$loop" | awk '{print $4}'); atoms=$(echo "$loop" | awk '{print $(NF-1)}')
-  lig=$(python3 -c "print(f'{$atoms*$steps/$secs:.4g}')")
+  lig=$(/usr/bin/python3 -c "print(f'{$atoms*$steps/$secs:.4g}')")
   echo "threads/procs=$t  IceBond ${ice#particle_steps_per_s=}  LIGGGHTS $lig  (particle-steps/s)"
 done
 rm -rf "$work"
