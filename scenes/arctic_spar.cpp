@@ -36,10 +36,12 @@ Eigen::Matrix2d surgePitchMass(const ArcticSparDesign& d, double zG) {
   return mm;
 }
 
+// hydrostatic + weight pitch restoring, plus the stand-in mooring's vertical-load moment
 double pitchRestoring(const ArcticSparDesign& d, double zG) {
   const double rg = d.inputs.water.density * d.inputs.water.gravity;
+  const double moor = d.inputs.useMooringStiffness ? 0.0 : -d.inputs.fairleadZ * d.inputs.mooringVerticalLoad;
   return rg * (d.waterplaneInertia + d.displacedVolume * d.centreOfBuoyancyZ) -
-         d.mass * d.inputs.water.gravity * zG - d.inputs.fairleadZ * d.inputs.mooringVerticalLoad;
+         d.mass * d.inputs.water.gravity * zG + moor;
 }
 
 template <class F>
@@ -61,7 +63,13 @@ SurgePitchPeriods surgePitchPeriods(const ArcticSparDesign& d, double kg, double
   const double zG = -d.inputs.draft + kg;
   const double zf = d.inputs.fairleadZ;
   Eigen::Matrix2d kk;
-  kk << k, k * zf, k * zf, pitchRestoring(d, zG) + k * zf * zf;
+  if (d.inputs.useMooringStiffness) {
+    const hydro::Matrix6d& km = d.inputs.mooringStiffness;
+    const double k15 = 0.5 * (km(0, 4) + km(4, 0));
+    kk << km(0, 0), k15, k15, pitchRestoring(d, zG) + km(4, 4);
+  } else {
+    kk << k, k * zf, k * zf, pitchRestoring(d, zG) + k * zf * zf;
+  }
   // generalized symmetric eigenproblem K v = w^2 M v
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(kk, surgePitchMass(d, zG));
   const Eigen::Vector2d w2 = es.eigenvalues();  // ascending: surge mode first
@@ -96,9 +104,11 @@ ArcticSparDesign designArcticSpar(const ArcticSparInputs& in) {
   // 4. added mass
   d.addedMass = hydro::stripTheoryAddedMass(d.profile, rho, in.addedMass);
   // 5. KG and spring stiffness for the surge and pitch periods
-  const double kgMax = in.draft + (rho * g * (d.waterplaneInertia + d.displacedVolume * d.centreOfBuoyancyZ) -
-                                   in.fairleadZ * in.mooringVerticalLoad) /
-                                      (d.mass * g);
+  const double extraPitch =
+      in.useMooringStiffness ? in.mooringStiffness(4, 4) : -in.fairleadZ * in.mooringVerticalLoad;
+  const double kgMax =
+      in.draft +
+      (rho * g * (d.waterplaneInertia + d.displacedVolume * d.centreOfBuoyancyZ) + extraPitch) / (d.mass * g);
   double k = (d.mass + d.addedMass(0, 0)) * std::pow(2 * M_PI / in.targetSurgePeriod, 2);
   double kg = 0.5 * kgMax;
   for (d.iterations = 1; d.iterations <= 50; ++d.iterations) {
@@ -111,7 +121,9 @@ ArcticSparDesign designArcticSpar(const ArcticSparInputs& in) {
                            " s); change pitch-gyradius or the geometry");
     const double kgNew = bisect(pitchOf, kgLo, kgHi, in.targetPitchPeriod, true);
     auto surgeOf = [&](double x) { return surgePitchPeriods(d, kgNew, x).surge; };
-    const double kNew = bisect(surgeOf, 1.0, 1e12, in.targetSurgePeriod, false);
+    // with the mooring's stiffness the surge period is the mooring design's, not solved here
+    const double kNew = in.useMooringStiffness ? in.mooringStiffness(0, 0)
+                                               : bisect(surgeOf, 1.0, 1e12, in.targetSurgePeriod, false);
     const bool done = std::abs(kgNew - kg) < 1e-9 * in.draft && std::abs(kNew - k) < 1e-9 * k;
     kg = kgNew;
     k = kNew;
@@ -128,17 +140,48 @@ ArcticSparDesign designArcticSpar(const ArcticSparInputs& in) {
   d.massProperties.inertiaAboutCentreOfGravity =
       Eigen::Vector3d(i55, i55, d.mass * in.yawRadiusOfGyration * in.yawRadiusOfGyration).asDiagonal();
   // 6. predictions
-  d.heavePeriod = 2 * M_PI * std::sqrt((d.mass + d.addedMass(2, 2)) / d.hydrostaticStiffness(2, 2));
+  const double k33 = in.useMooringStiffness ? in.mooringStiffness(2, 2) : 0.0;
+  d.heavePeriod = 2 * M_PI * std::sqrt((d.mass + d.addedMass(2, 2)) / (d.hydrostaticStiffness(2, 2) + k33));
   const SurgePitchPeriods sp = surgePitchPeriods(d, kg, k);
   d.surgePeriod = sp.surge;
   d.pitchPeriod = sp.pitch;
   const Eigen::Matrix2d mm = surgePitchMass(d, d.zG);
-  d.pitchPeriodUncoupled =
-      2 * M_PI * std::sqrt(mm(1, 1) / (d.pitchStiffness + k * in.fairleadZ * in.fairleadZ));
+  const double mooringPitch =
+      in.useMooringStiffness ? in.mooringStiffness(4, 4) : k * in.fairleadZ * in.fairleadZ;
+  d.pitchPeriodUncoupled = 2 * M_PI * std::sqrt(mm(1, 1) / (d.pitchStiffness + mooringPitch));
   // 7. yaw placeholder: the horizontal stiffness acting tangentially at the hull radius
-  d.yawStiffness = k * r * r;
+  d.yawStiffness = in.useMooringStiffness ? in.mooringStiffness(5, 5) : k * r * r;
   d.yawPeriod = 2 * M_PI * std::sqrt(d.massProperties.inertiaAboutCentreOfGravity(2, 2) / d.yawStiffness);
   return d;
+}
+
+CoupledArcticSparDesign designArcticSparWithMooring(
+    const ArcticSparInputs& hullInputs, const mooring::ArcticSparMooringDesignInputs& mooringInputs) {
+  CoupledArcticSparDesign c;
+  ArcticSparInputs hin = hullInputs;
+  mooring::ArcticSparMooringDesignInputs min = mooringInputs;
+  min.hullDiameter = hin.hullDiameter;
+  min.draft = hin.draft;
+  min.fairleadZ = hin.fairleadZ;
+  min.fairleadRadius = 0.5 * hin.hullDiameter;
+  min.waterDepth = hin.waterDepth;
+  min.waterDensity = hin.water.density;
+  min.gravity = hin.water.gravity;
+  min.surgePeriod = hin.targetSurgePeriod;
+  min.surgeAddedMassCoefficient = hin.addedMass.transverseCoefficient;
+  double mass = designArcticSpar(hin).mass;  // stand-in estimate to start from
+  for (c.iterations = 1; c.iterations <= 30; ++c.iterations) {
+    min.hullMass = mass;
+    c.mooring = mooring::designArcticSparMooring(min);
+    hin.mooringVerticalLoad = c.mooring.verticalLoadOnHull;
+    hin.useMooringStiffness = true;
+    hin.mooringStiffness = c.mooring.stiffnessAtRest;
+    c.hull = designArcticSpar(hin);
+    const bool done = std::abs(c.hull.mass - mass) < 1e-9 * mass;
+    mass = c.hull.mass;
+    if (done) break;
+  }
+  return c;
 }
 
 std::string ArcticSparDesign::report() const {
@@ -158,8 +201,9 @@ std::string ArcticSparDesign::report() const {
     << " kg m, A55 = " << addedMass(4, 4) << " kg m^2, A33 = " << addedMass(2, 2) << " kg\n"
     << "  pitch r_gyr = " << in.pitchRadiusOfGyration << " m (about CG) -> KG = " << kg << " m (zG = " << zG
     << " m), GM = " << gm << " m, C55 = " << pitchStiffness << " N m/rad\n"
-    << "  stand-in mooring: k = " << springStiffness << " N/m at z = " << in.fairleadZ
-    << " m; yaw r_gyr = " << in.yawRadiusOfGyration << " m, k_yaw = " << yawStiffness << " N m/rad\n"
+    << (in.useMooringStiffness ? "  mooring 6x6 stiffness (14 lines): K11 = " : "  stand-in mooring: k = ")
+    << springStiffness << " N/m at z = " << in.fairleadZ << " m; yaw r_gyr = " << in.yawRadiusOfGyration
+    << " m, k_yaw = " << yawStiffness << " N m/rad\n"
     << "  linear periods: heave " << heavePeriod << " s (paper 24.7), pitch " << pitchPeriod << " s (target "
     << in.targetPitchPeriod << "; uncoupled about the reference " << pitchPeriodUncoupled << "), surge "
     << surgePeriod << " s (target " << in.targetSurgePeriod << "), yaw " << yawPeriod << " s\n";

@@ -21,6 +21,7 @@
 #include "hydro/hull_dynamics.h"
 #include "hydro/hull_profile.h"
 #include "hydro/hydrostatics.h"
+#include "mooring/arctic_spar_mooring.h"
 
 namespace icebond::scenes {
 
@@ -44,6 +45,11 @@ struct ArcticSparInputs {
   double targetSurgePeriod = 272.3;     // Table 2 [s]
   double targetPitchPeriod = 39.0;      // Table 2 [s]
   hydro::StripTheoryOptions addedMass;  // Ca = 1, keel disc coefficient 1
+  // When set, the mooring's own 6x6 stiffness at rest replaces the stand-in (spring k at the fairlead
+  // and the vertical-load moment -z_f F_v) in step 5; the surge period is then the mooring's, only KG
+  // is solved for the pitch period, and the heave prediction includes the mooring's K33.
+  bool useMooringStiffness = false;
+  hydro::Matrix6d mooringStiffness = hydro::Matrix6d::Zero();  // [N/m, N, N m/rad]
   void validate() const;
 };
 
@@ -77,6 +83,19 @@ struct ArcticSparDesign {
 };
 
 ArcticSparDesign designArcticSpar(const ArcticSparInputs& inputs = {});
+
+// Hull and mooring designed together (mooring/arctic_spar_mooring.h): the mooring design takes the
+// hull mass and returns its vertical load and 6x6 stiffness at rest, which the hull design takes back
+// (mass = rho V - F_v / g, KG for the pitch period with the mooring's stiffness); iterated until the
+// mass changes by less than 1e-9 of itself.
+struct CoupledArcticSparDesign {
+  ArcticSparDesign hull;
+  mooring::ArcticSparMooringDesign mooring;
+  int iterations = 0;
+};
+CoupledArcticSparDesign designArcticSparWithMooring(
+    const ArcticSparInputs& hullInputs = {},
+    const mooring::ArcticSparMooringDesignInputs& mooringInputs = {});
 
 // Linear 2-DOF surge–pitch periods (surge mode, pitch mode) [s] for a given KG and spring stiffness.
 struct SurgePitchPeriods {

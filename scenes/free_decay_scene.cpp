@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <vector>
 
 #include "bullet_ext/hull_body.h"
@@ -11,6 +12,7 @@
 #include "hydro/radiation_memory.h"
 #include "hydro/simple_loads.h"
 #include "hydro/wamit_reader.h"
+#include "mooring/arctic_spar_mooring.h"
 #include "scenes/output.h"
 #include "scenes/scene_common.h"
 
@@ -38,7 +40,14 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
   requireRange("sample-interval", s.sampleInterval, s.timeStep, true, 100.0, true);
   requireRange("duration", s.duration, 0.0, true, 1e6, true);
   FreeDecayResult r;
-  r.design = designArcticSpar(s.spar);
+  std::optional<CoupledArcticSparDesign> coupled;
+  if (s.mooring == FreeDecayMooring::Spring) {
+    r.design = designArcticSpar(s.spar);
+  } else {
+    coupled = designArcticSparWithMooring(s.spar);
+    r.design = coupled->hull;
+  }
+  r.mooringVerticalLoad = r.design.inputs.mooringVerticalLoad;
   const ArcticSparDesign& d = r.design;
   const hydro::WaterProperties& water = s.spar.water;
   const double predicted[6] = {d.surgePeriod, d.surgePeriod, d.heavePeriod,
@@ -91,16 +100,24 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
   mo.dragCoefficient = s.dragCoefficient;
   mo.keelDragCoefficient = s.keelDragCoefficient;
   hull.addLoad(std::make_unique<hydro::MorisonDrag>(d.profile, mo));
-  // mooring stand-in: vertical pull and horizontal spring at the fairlead level, yaw spring
-  const Eigen::Vector3d fairlead(0, 0, s.spar.fairleadZ);
-  hull.addLoad(std::make_unique<hydro::ConstantForce>(Eigen::Vector3d(0, 0, -s.spar.mooringVerticalLoad),
-                                                      fairlead, "mooring-vertical-load"));
-  hydro::LinearSpringOptions so;
-  const double k = s.springStiffness > 0 ? s.springStiffness : d.springStiffness;
-  so.stiffness = {k, k, 0};
-  so.pointInHull = fairlead;
-  so.yawStiffness = s.yawStiffness > 0 ? s.yawStiffness : d.yawStiffness;
-  hull.addLoad(std::make_unique<hydro::LinearSpring>(so));
+  if (coupled) {
+    // the 14-line system, lines on their equilibrium for the offset pose
+    requireRange("mooring-settle", s.mooringSettle, 0.0, true, 1e4, true);
+    const auto model = s.mooring == FreeDecayMooring::Catenary ? mooring::MooringModel::QuasiStaticCatenary
+                                                               : mooring::MooringModel::LumpedMass;
+    hull.addLoad(mooring::makeArcticSparMooring(coupled->mooring, model, hull.state().pose, s.mooringSettle));
+  } else {
+    // mooring stand-in: vertical pull and horizontal spring at the fairlead level, yaw spring
+    const Eigen::Vector3d fairlead(0, 0, s.spar.fairleadZ);
+    hull.addLoad(std::make_unique<hydro::ConstantForce>(Eigen::Vector3d(0, 0, -s.spar.mooringVerticalLoad),
+                                                        fairlead, "mooring-vertical-load"));
+    hydro::LinearSpringOptions so;
+    const double k = s.springStiffness > 0 ? s.springStiffness : d.springStiffness;
+    so.stiffness = {k, k, 0};
+    so.pointInHull = fairlead;
+    so.yawStiffness = s.yawStiffness > 0 ? s.yawStiffness : d.yawStiffness;
+    hull.addLoad(std::make_unique<hydro::LinearSpring>(so));
+  }
 
   std::vector<std::string> cols = {"time_s",   "surge_m",   "sway_m", "heave_m",
                                    "roll_deg", "pitch_deg", "yaw_deg"};
@@ -150,6 +167,13 @@ void declareFreeDecay(Parameters& p) {
   p.real("spring-stiffness", 0.0, "N/m",
          "stand-in mooring horizontal stiffness at the fairlead (0: designed for surge-period)", 0.0, 1e10);
   p.real("yaw-stiffness", 0.0, "N m/rad", "stand-in mooring yaw stiffness (0: designed, k R^2)", 0.0, 1e14);
+  p.text("mooring", "spring",
+         "stand-in spring + vertical pull (spring), or the 14-line system as quasi-static catenaries "
+         "(catenary) or "
+         "lumped-mass lines (lumped-mass), designed together with the hull",
+         {"spring", "catenary", "lumped-mass"});
+  p.real("mooring-settle", f.mooringSettle, "s", "lumped-mass lines relax this long at the offset pose first",
+         0.0, 1e4);
   p.text("wamit", "",
          "WAMIT root path: ROOT.1 (A_inf, B for radiation memory) and ROOT.hst replace strip theory");
   p.positive("wamit-ulen", f.wamitLength, "m", "WAMIT length scale ULEN");
@@ -191,6 +215,11 @@ int runFreeDecayScene(const RunContext& ctx) {
   s.springStiffness = p.getReal("spring-stiffness");
   s.yawStiffness = p.getReal("yaw-stiffness");
   s.wamitRoot = p.getText("wamit");
+  const std::string moor = p.getText("mooring");
+  s.mooring = moor == "catenary"      ? FreeDecayMooring::Catenary
+              : moor == "lumped-mass" ? FreeDecayMooring::LumpedMass
+                                      : FreeDecayMooring::Spring;
+  s.mooringSettle = p.getReal("mooring-settle");
   s.wamitLength = p.getReal("wamit-ulen");
   s.radiationSampleInterval = p.getReal("radiation-sample-interval");
   s.radiationMemory = p.getReal("radiation-memory");
@@ -225,17 +254,23 @@ int runFreeDecayScene(const RunContext& ctx) {
   sum.add("duration_s", r.duration);
   sum.add("mass_kg", r.design.mass);
   sum.add("kg_m", r.design.kg, "CG above the keel");
-  sum.add("spring_stiffness_N_per_m", r.design.springStiffness);
+  sum.add("spring_stiffness_N_per_m", r.design.springStiffness, "stand-in k, or the mooring's K11");
+  sum.add("mooring", p.getText("mooring"));
+  sum.add("mooring_vertical_load_N", r.mooringVerticalLoad);
   if (ctx.log) {
-    *ctx.log << r.design.report();
-    *ctx.log << "free-decay " << name << " (offset " << s.offset << (s.dof < 3 ? " m" : " deg") << ", "
-             << (s.nonlinearHydrostatics ? "nonlinear" : "linear") << " hydrostatics): period "
-             << r.estimate.period << " s, damping ratio " << r.estimate.dampingRatio
-             << " | linear prediction " << r.predictedPeriod << " s";
+    // own stream: the log's format flags may have been changed by earlier output
+    std::ostringstream m;
+    m.precision(6);
+    m << r.design.report();
+    m << "free-decay " << name << " (offset " << s.offset << (s.dof < 3 ? " m" : " deg") << ", "
+      << (s.nonlinearHydrostatics ? "nonlinear" : "linear") << " hydrostatics, mooring "
+      << p.getText("mooring") << "): period " << r.estimate.period << " s, damping ratio "
+      << r.estimate.dampingRatio << " | linear prediction " << r.predictedPeriod << " s";
     if (r.paperPeriod > 0)
-      *ctx.log << " | paper (Table 2) " << r.paperPeriod << " s, difference "
-               << 100.0 * (r.estimate.period / r.paperPeriod - 1.0) << " %";
-    *ctx.log << "\nwrote " << (ctx.outDir / "timeseries.csv").string() << ", summary.ini, scene.ini\n";
+      m << " | paper (Table 2) " << r.paperPeriod << " s, difference "
+        << 100.0 * (r.estimate.period / r.paperPeriod - 1.0) << " %";
+    m << "\nwrote " << (ctx.outDir / "timeseries.csv").string() << ", summary.ini, scene.ini\n";
+    *ctx.log << m.str();
   }
   if (!r.estimate.valid()) {
     if (ctx.log)

@@ -4,8 +4,10 @@
 // (hydro/decay_analysis.h), printed next to the paper's Table 2 (Jang & Kim 2021):
 //   icebond run free-decay --set dof=heave --set offset=2 --out DIR
 // writes DIR/timeseries.csv (time_s, surge_m, sway_m, heave_m, roll_deg, pitch_deg, yaw_deg, load
-// columns) and DIR/summary.ini (period_s, damping_ratio, ...). The mooring is the linear stand-in
-// spring of the design until the mooring system is wired in.
+// columns) and DIR/summary.ini (period_s, damping_ratio, ...). The mooring is either the linear
+// stand-in of the hull design (spring at the fairlead level + constant vertical pull; default) or the
+// 14-line system of mooring/arctic_spar_mooring.h (quasi-static catenary or lumped-mass lines), with
+// hull and mooring designed together (designArcticSparWithMooring).
 #include <ostream>
 #include <string>
 
@@ -13,6 +15,8 @@
 #include "scenes/arctic_spar.h"
 
 namespace icebond::scenes {
+
+enum class FreeDecayMooring { Spring, Catenary, LumpedMass };
 
 struct FreeDecaySetup {
   ArcticSparInputs spar;
@@ -31,10 +35,13 @@ struct FreeDecaySetup {
   double wamitLength = 1.0;            // WAMIT ULEN [m]
   double radiationSampleInterval = 0.05;  // [s]
   double radiationMemory = 60.0;          // [s]
+  FreeDecayMooring mooring = FreeDecayMooring::Spring;
+  double mooringSettle = 60.0;  // lumped-mass lines relaxed at the offset pose first [s]
 };
 
 struct FreeDecayResult {
   ArcticSparDesign design;
+  double mooringVerticalLoad = 0.0;  // at rest [N]
   hydro::DecayEstimate estimate;
   double predictedPeriod = 0.0;  // linear design prediction for the DOF [s]
   double paperPeriod = 0.0;      // Table 2 (0: not given for this DOF) [s]

@@ -141,6 +141,30 @@ TEST(FreeDecayScene, NonlinearHeaveAndKeelDrag) {
   EXPECT_LT(r.estimate.dampingRatio, 0.05);
 }
 
+// Hull and 14-line mooring designed together: the hull floats with the mooring's own vertical load
+// (rho g V = m g + F_v, 1e-9), keeps the pitch period, and a heave decay on quasi-static catenary
+// lines stays within 3 % of Table 2 (measured 24.37 s, -1.3 %: the mooring adds K33 = 2.9e5 N/m and
+// pulls 3.97e7 N instead of the stand-in's 2.45e7 N) and within 0.5 % of the linear prediction.
+TEST(FreeDecayScene, CoupledWithTheMooringSystem) {
+  const CoupledArcticSparDesign c = designArcticSparWithMooring();
+  const double g = c.hull.inputs.water.gravity;
+  EXPECT_NEAR(c.hull.inputs.water.density * g * c.hull.displacedVolume, c.hull.mass * g + c.mooring.verticalLoadOnHull,
+              1e-9 * c.hull.mass * g);
+  EXPECT_NEAR(c.mooring.inputs.hullMass, c.hull.mass, 1e-6 * c.hull.mass);
+  EXPECT_NEAR(c.hull.pitchPeriod, 39.0, 1e-6 * 39.0);
+  EXPECT_GT(c.mooring.stiffnessAtRest(2, 2), 0.0);
+  FreeDecaySetup s;
+  s.dof = 2;
+  s.offset = 2.0;
+  s.duration = 5 * 24.7;
+  s.mooring = FreeDecayMooring::Catenary;
+  const FreeDecayResult r = runFreeDecay(s);
+  ASSERT_TRUE(r.estimate.valid());
+  RecordProperty("heave_period_catenary_s", std::to_string(r.estimate.period));
+  EXPECT_NEAR(r.estimate.period, 24.7, 0.03 * 24.7);
+  EXPECT_NEAR(r.estimate.period, r.predictedPeriod, 0.005 * r.predictedPeriod);
+}
+
 TEST(FreeDecayScene, BadInputNamesTheParameter) {
   const fs::path out = tempDir("bad");
   CliResult r = cli("run free-decay --set dof=wobble --out " + out.string() + " -q");
