@@ -25,11 +25,21 @@ std::uint16_t BondStore::addType(const BondType& t) {
 }
 
 std::size_t BondStore::add(std::uint32_t i, std::uint32_t j, double length, const Eigen::Vector3d& n,
-                           std::uint16_t t) {
+                           std::uint16_t t, double radiusI, double radiusJ, double massI, double massJ,
+                           double inertiaI, double inertiaJ) {
   if (i == j) throw ParameterError("bond: particle " + std::to_string(i) + " cannot be bonded to itself");
   if (t >= types.size()) throw ParameterError("bond: type " + std::to_string(t) + " does not exist");
   requirePositive("bond rest length", length);
+  requirePositive("bond particle radius", radiusI);
+  requirePositive("bond particle radius", radiusJ);
   if (i > j) std::swap(i, j);
+  const BondType& bt = types[t];
+  const BondSection sec = bondSection(radiusI, radiusJ, bt.radiusMultiplier);
+  const BondStiffness k = bondStiffness(sec, bt.youngsModulus, bt.poissonRatio, radiusI, radiusJ);
+  section.push_back(sec);
+  stiffness.push_back(k);
+  damping.push_back(bondDamping(k, bt.dampingRatio, massI * massJ / (massI + massJ),
+                                inertiaI * inertiaJ / (inertiaI + inertiaJ)));
   first.push_back(i);
   second.push_back(j);
   type.push_back(t);
@@ -69,6 +79,7 @@ void BondStore::setState(std::size_t b, const BondState& s) {
 }
 
 void BondStore::reserve(std::size_t n) {
+  section.reserve(n); stiffness.reserve(n); damping.reserve(n);
   first.reserve(n); second.reserve(n); type.reserve(n); restLength.reserve(n); normal.reserve(n);
   normalForce.reserve(n); shearForce.reserve(n); twistMoment.reserve(n); bendMoment.reserve(n); status.reserve(n);
   forceOnSecond.reserve(n); torqueOnFirst.reserve(n); torqueOnSecond.reserve(n); sigma.reserve(n); tau.reserve(n);
@@ -76,6 +87,7 @@ void BondStore::reserve(std::size_t n) {
 }
 
 void BondStore::clear() {
+  section.clear(); stiffness.clear(); damping.clear();
   first.clear(); second.clear(); type.clear(); restLength.clear(); normal.clear(); normalForce.clear();
   shearForce.clear(); twistMoment.clear(); bendMoment.clear(); status.clear(); forceOnSecond.clear();
   torqueOnFirst.clear(); torqueOnSecond.clear(); sigma.clear(); tau.clear(); failureMode.clear();

@@ -31,6 +31,10 @@ struct BondStore {
   std::vector<std::uint32_t> second;  // particle j [-]
   std::vector<std::uint16_t> type;    // index into types [-]
   std::vector<double> restLength;     // L0, centre distance at creation [m]
+  // constants of each bond, from its type and the two particles' radii and masses at creation
+  std::vector<BondSection> section;      // R, A, I, J
+  std::vector<BondStiffness> stiffness;  // kn A, ks A, ks J, kn I
+  std::vector<BondDamping> damping;      // viscous coefficients (zero without damping)
 
   // --- state carried between steps (nb) ---
   std::vector<Eigen::Vector3d> normal;      // unit i -> j at the last update [-]
@@ -53,9 +57,11 @@ struct BondStore {
 
   std::size_t size() const { return first.size(); }
   std::uint16_t addType(const BondType& t);
-  // Appends an intact, unloaded bond; returns its index. Requires i != j and a valid type.
+  // Appends an intact, unloaded bond; returns its index. Requires i != j and a valid type. The
+  // constants follow from the type, the radii, the masses and the moments of inertia of i and j.
   std::size_t add(std::uint32_t i, std::uint32_t j, double restLength, const Eigen::Vector3d& normal,
-                  std::uint16_t type);
+                  std::uint16_t type, double radiusI, double radiusJ, double massI, double massJ, double inertiaI,
+                  double inertiaJ);
   BondState state(std::size_t b) const;
   void setState(std::size_t b, const BondState& s);
   void reserve(std::size_t n);

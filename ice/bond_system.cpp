@@ -28,7 +28,8 @@ std::size_t BondSystem::addBond(ParticleSystem& system, std::uint32_t i, std::ui
   if (i > j) std::swap(i, j);
   const Eigen::Vector3d d = system.config().periodic.minimumImage(store.position[j] - store.position[i]);
   const double length = d.norm();
-  const std::size_t b = m_bonds.add(i, j, length, d / length, type);
+  const std::size_t b = m_bonds.add(i, j, length, d / length, type, store.radius[i], store.radius[j], store.mass[i],
+                                    store.mass[j], 1.0 / store.inverseInertia[i], 1.0 / store.inverseInertia[j]);
   if (system.exclusions().particleCount() < store.size()) system.exclusions().resize(store.size());
   system.exclusions().add(i, j);
   m_active.push_back(std::uint32_t(b));
@@ -84,16 +85,10 @@ void BondSystem::addForces(ParticleSystem& system, double dt) {
     k.velocityJ = st.velocity[j];
     k.angularVelocityI = st.angularVelocity[i];
     k.angularVelocityJ = st.angularVelocity[j];
-    const BondSection sec = bondSection(k.radiusI, k.radiusJ, t.radiusMultiplier);
-    const BondStiffness stiff = bondStiffness(sec, t.youngsModulus, t.poissonRatio, k.radiusI, k.radiusJ);
-    const BondUpdate u = advanceParallelBond(B.state(b), k, stiff, dt);
+    const BondSection& sec = B.section[b];
+    const BondUpdate u = advanceParallelBond(B.state(b), k, B.stiffness[b], dt);
     B.setState(b, u.state);
-    BondDamping damp;
-    if (t.dampingRatio > 0.0) {
-      const double mi = st.mass[i], mj = st.mass[j];
-      const double ii = 1.0 / st.inverseInertia[i], ij = 1.0 / st.inverseInertia[j];
-      damp = bondDamping(stiff, t.dampingRatio, mi * mj / (mi + mj), ii * ij / (ii + ij));
-    }
+    const BondDamping& damp = B.damping[b];
     const BondLoads loads = parallelBondLoads(u, damp);
     B.forceOnSecond[b] = loads.forceOnJ;
     B.torqueOnFirst[b] = loads.torqueOnI;
@@ -197,9 +192,7 @@ double BondSystem::advisedTimeStep(const ParticleSystem& system) const {
   std::vector<double> kt(st.size(), 0.0), kr(st.size(), 0.0);
   for (std::uint32_t b : m_active) {
     const std::uint32_t i = m_bonds.first[b], j = m_bonds.second[b];
-    const BondType& t = m_bonds.types[m_bonds.type[b]];
-    const BondSection s = bondSection(st.radius[i], st.radius[j], t.radiusMultiplier);
-    const BondStiffness k = bondStiffness(s, t.youngsModulus, t.poissonRatio, st.radius[i], st.radius[j]);
+    const BondStiffness& k = m_bonds.stiffness[b];
     kt[i] += k.normal + k.shear;
     kt[j] += k.normal + k.shear;
     kr[i] += k.bend + k.twist + k.shear * st.radius[i] * st.radius[i];
@@ -210,17 +203,14 @@ double BondSystem::advisedTimeStep(const ParticleSystem& system) const {
     if (kt[p] > 0) best = std::min(best, std::sqrt(st.mass[p] / kt[p]));
     if (kr[p] > 0) best = std::min(best, std::sqrt(1.0 / (st.inverseInertia[p] * kr[p])));
   }
-  return 0.2 * best;
+  return 0.4 * best;
 }
 
 double BondSystem::elasticEnergy(const ParticleSystem& system) const {
-  const auto& st = system.store();
+  (void)system;
   double e = 0.0;
   for (std::uint32_t b : m_active) {
-    const std::uint32_t i = m_bonds.first[b], j = m_bonds.second[b];
-    const BondType& t = m_bonds.types[m_bonds.type[b]];
-    const BondSection s = bondSection(st.radius[i], st.radius[j], t.radiusMultiplier);
-    const BondStiffness k = bondStiffness(s, t.youngsModulus, t.poissonRatio, st.radius[i], st.radius[j]);
+    const BondStiffness& k = m_bonds.stiffness[b];
     e += 0.5 * m_bonds.normalForce[b] * m_bonds.normalForce[b] / k.normal +
          0.5 * m_bonds.shearForce[b].squaredNorm() / k.shear +
          0.5 * m_bonds.twistMoment[b] * m_bonds.twistMoment[b] / k.twist +

@@ -139,11 +139,23 @@ inline BondUpdate advanceParallelBond(const BondState& old, const BondKinematics
   const double length = k.separation.norm();
   const Eigen::Vector3d n = k.separation / length;
 
-  // rotate stored vectors with the bond: mean spin, then the residual tilt onto the new normal
+  // rotate stored vectors with the bond: mean spin (one sincos for all three), then the residual
+  // tilt onto the new normal
   const Eigen::Vector3d spin = 0.5 * (k.angularVelocityI + k.angularVelocityJ) * dt;
-  const Eigen::Vector3d oldNormal = rotateByVector(old.normal, spin);
-  Eigen::Vector3d fs = rotateOnto(rotateByVector(old.shearForce, spin), oldNormal, n);
-  Eigen::Vector3d mb = rotateOnto(rotateByVector(old.bendMoment, spin), oldNormal, n);
+  const double angle = spin.norm();
+  Eigen::Vector3d oldNormal = old.normal, fs = old.shearForce, mb = old.bendMoment;
+  if (angle > 0.0) {
+    const Eigen::Vector3d axis = spin / angle;
+    const double c = std::cos(angle), sn = std::sin(angle);
+    auto rotate = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d {
+      return v * c + axis.cross(v) * sn + axis * (axis.dot(v) * (1.0 - c));
+    };
+    oldNormal = rotate(oldNormal);
+    fs = rotate(fs);
+    mb = rotate(mb);
+  }
+  fs = rotateOnto(fs, oldNormal, n);
+  mb = rotateOnto(mb, oldNormal, n);
   fs -= fs.dot(n) * n;  // remove round-off out of the plane
   mb -= mb.dot(n) * n;
 

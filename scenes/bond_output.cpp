@@ -1,0 +1,26 @@
+#include "scenes/bond_output.h"
+
+#include <iomanip>
+#include <stdexcept>
+
+namespace icebond::scenes {
+
+BrokenBondsWriter::BrokenBondsWriter(const std::filesystem::path& file) : m_file(file), m_out(file) {
+  if (!m_out) throw std::runtime_error("cannot write '" + file.string() + "'");
+  m_out << "time_s,particle_i,particle_j,x_m,y_m,z_m,mode,sigma_Pa,tau_Pa\n" << std::setprecision(10);
+  m_out.flush();
+}
+
+std::size_t BrokenBondsWriter::write(const ice::BondSystem& bonds) {
+  const auto& events = bonds.events();
+  std::size_t n = 0;
+  for (; m_written < events.size(); ++m_written, ++n) {
+    const ice::BondBreakEvent& e = events[m_written];
+    m_out << e.time << "," << e.first << "," << e.second << "," << e.position.x() << "," << e.position.y() << ","
+          << e.position.z() << "," << ice::bondFailureModeName(e.mode) << "," << e.sigma << "," << e.tau << "\n";
+  }
+  if (n) m_out.flush();
+  return n;
+}
+
+}  // namespace icebond::scenes

@@ -1,0 +1,389 @@
+#include "scenes/four_point_bending_scene.h"
+
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <memory>
+#include <optional>
+#include <ostream>
+
+#include "bullet_ext/bullet_eigen.h"
+#include "bullet_ext/ice_world.h"
+#include "ice/bond_system.h"
+#include "ice/ice_sheet.h"
+#include "scenes/bond_output.h"
+#include "scenes/output.h"
+#include "scenes/scene_common.h"
+
+namespace icebond::scenes {
+
+void FourPointBendingSetup::validate() const {
+  requireRange("thickness", thickness, 0.05, true, 100.0, true);
+  requireRange("layers", layers, 2, true, 50, true);
+  requireRange("rows", rows, 1, true, 200, true);
+  requireRange("pin-speed", pinSpeed, 0.0, false, 10.0, true);
+  requireRange("ramp-time", rampTime, 0.0, true, 1e3, true);
+  requireRange("gravity", gravity, 0.0, true, 100.0, true);
+  if (supportSpan > 0 && loadingSpan > 0 && loadingSpan >= supportSpan)
+    requireRange("loading-span", loadingSpan, 0.0, false, supportSpan, false);
+  ice.validate();
+  pin.validate();
+  bond.validate();
+}
+
+namespace {
+
+// Moves the loading pins upward: v(t) = v ramp(t), ramp a half cosine over rampTime.
+class PinDriver : public btx::StepParticipant {
+ public:
+  PinDriver(std::vector<btRigidBody*> pins, double speed, double rampTime)
+      : m_pins(std::move(pins)), m_speed(speed), m_ramp(rampTime) {
+    for (btRigidBody* p : m_pins) m_z0.push_back(p->getWorldTransform().getOrigin().z());
+  }
+  std::string name() const override { return "four-point-bending pins"; }
+  double speed(double t) const {
+    return t >= m_ramp ? m_speed : m_speed * 0.5 * (1.0 - std::cos(M_PI * t / m_ramp));
+  }
+  double travel(double t) const {
+    if (t >= m_ramp) return m_speed * (t - 0.5 * m_ramp);
+    return 0.5 * m_speed * (t - m_ramp / M_PI * std::sin(M_PI * t / m_ramp));
+  }
+  void beginStep(btx::IceWorld& world, double) override {
+    const double t = world.time();
+    for (std::size_t k = 0; k < m_pins.size(); ++k) {
+      btTransform pose = m_pins[k]->getWorldTransform();
+      pose.getOrigin().setZ(m_z0[k] + travel(t));
+      m_pins[k]->setWorldTransform(pose);
+      m_pins[k]->setInterpolationWorldTransform(pose);
+      m_pins[k]->setLinearVelocity(btVector3(0, 0, speed(t)));
+      m_pins[k]->setAngularVelocity(btVector3(0, 0, 0));
+    }
+  }
+
+ private:
+  std::vector<btRigidBody*> m_pins;
+  std::vector<double> m_z0;
+  double m_speed, m_ramp;
+};
+
+btRigidBody& addCylinder(btx::IceWorld& world, double radius, double halfLength, const Eigen::Vector3d& centre,
+                         const ice::Material& material) {
+  btTransform pose;
+  pose.setIdentity();
+  pose.setOrigin(btx::toBullet(centre));
+  auto shape = std::make_unique<btCylinderShape>(btVector3(radius, halfLength, radius));  // axis y
+  return world.createBody(std::move(shape), btx::BodyKind::Kinematic, 0.0, pose, &material);
+}
+
+// Least-squares slope of y on x.
+double slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = double(x.size());
+  if (x.size() < 2) return 0.0;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    sx += x[k];
+    sy += y[k];
+    sxx += x[k] * x[k];
+    sxy += x[k] * y[k];
+  }
+  const double den = n * sxx - sx * sx;
+  return den != 0.0 ? (n * sxy - sx * sy) / den : 0.0;
+}
+
+}  // namespace
+
+FourPointBendingResult runFourPointBending(const FourPointBendingSetup& s, const std::filesystem::path& outDir,
+                                           std::ostream* log) {
+  s.validate();
+  const auto wallStart = std::chrono::steady_clock::now();
+  FourPointBendingResult res;
+  const double h = s.thickness;
+  const double d = ice::sheetParticleDiameter(h, s.layers);
+  const double L = s.supportSpan > 0 ? s.supportSpan : 8.0 * h;
+  const double li = s.loadingSpan > 0 ? s.loadingSpan : L / 3.0;
+  requireRange("loading-span", li, 0.0, false, L, false);
+  const double overhang = s.overhang > 0 ? s.overhang : 1.5 * d;
+  const double pinRadius = s.pinRadius > 0 ? s.pinRadius : 0.25 * h;
+  const double b = d * (1.0 + (s.rows - 1) * std::sqrt(3.0) / 2.0);
+  res.supportSpan = L;
+  res.loadingSpan = li;
+  res.width = b;
+  res.thickness = h;
+  res.diameter = d;
+
+  // world and beam
+  btx::IceWorldConfig wc;
+  wc.particles.gravity = Eigen::Vector3d(0, 0, -s.gravity);
+  wc.timeStep = 1e-5;  // replaced below once the lattice is known
+  wc.finiteCheckInterval = 0;
+  auto bonds = std::make_shared<ice::BondSystem>(ice::BondSystemConfig{nullptr, s.normalStress, true});
+  ice::IceSheetSpec spec;
+  spec.thickness = h;
+  spec.layers = s.layers;
+  spec.rows = s.rows;
+  spec.perRow = std::max(3, int(std::ceil((L + 2.0 * overhang) / d)));
+  spec.floating = false;
+  spec.bottomZ = 0.0;
+  spec.bond = s.bond;
+  // the lattice decides the step, so build it in a scratch system first
+  double dt = s.timeStep;
+  if (dt <= 0) {
+    ice::ParticleSystem scratch(wc.particles);
+    scratch.setMaterial(0, s.ice);
+    ice::BondSystem scratchBonds;
+    ice::buildIceSheet(scratch, scratchBonds, spec);
+    dt = scratchBonds.advisedTimeStep(scratch);
+  }
+  requireRange("dt", dt, 0.0, false, 1.0, true);
+  wc.timeStep = dt;
+  res.timeStep = dt;
+  btx::IceWorld world(wc);
+  auto& ps = world.particles();
+  ps.setMaterial(0, s.ice);
+  const ice::IceSheetInfo info = ice::buildIceSheet(ps, *bonds, spec);
+  ps.addInteraction(bonds);
+  res.particles = info.particleCount;
+  res.bonds = info.bondCount;
+  res.length = info.upper.x() - info.lower.x();
+  const double xc = 0.5 * (info.lower.x() + info.upper.x());
+  const double yc = 0.5 * (info.lower.y() + info.upper.y());
+  const double halfLength = 0.5 * (info.upper.y() - info.lower.y()) + pinRadius;
+
+  // supports on top (fixed), loading pins below (driven upward), all just touching
+  std::vector<btRigidBody*> pins;
+  for (double sign : {-1.0, 1.0})
+    addCylinder(world, pinRadius, halfLength, {xc + sign * 0.5 * L, yc, info.topZ + pinRadius}, s.pin);
+  for (double sign : {-1.0, 1.0}) {
+    btRigidBody& p = addCylinder(world, pinRadius, halfLength, {xc + sign * 0.5 * li, yc, info.bottomZ - pinRadius}, s.pin);
+    world.markExternallyIntegrated(p);
+    pins.push_back(&p);
+  }
+  auto& driver = static_cast<PinDriver&>(world.addParticipant(std::make_unique<PinDriver>(pins, s.pinSpeed, s.rampTime)));
+
+  // particle groups for the deflection: mid-span and both supports (all layers and rows)
+  std::vector<std::uint32_t> mid, sup;
+  const auto& st = ps.store();
+  for (std::size_t p = 0; p < st.size(); ++p) {
+    const double x = st.position[p].x();
+    if (std::abs(x - xc) < 0.75 * d) mid.push_back(std::uint32_t(p));
+    if (std::abs(std::abs(x - xc) - 0.5 * L) < 0.75 * d) sup.push_back(std::uint32_t(p));
+  }
+  auto meanZ = [&](const std::vector<std::uint32_t>& g) {
+    double z = 0;
+    for (std::uint32_t p : g) z += st.position[p].z();
+    return z / double(g.size());
+  };
+  const double offset0 = meanZ(mid) - meanZ(sup);
+  const double stressPerForce = 3.0 * (L - li) / (2.0 * b * h * h);  // Eq. 9 [1/m^2]
+
+  // outputs
+  std::optional<CsvWriter> csv;
+  std::optional<BrokenBondsWriter> broken;
+  std::optional<VtkSeriesWriter> vtk;
+  if (!outDir.empty()) {
+    csv.emplace(outDir / "timeseries.csv", std::vector<std::string>{"time_s", "pin_force_N", "deflection_m",
+                                                                     "flexural_stress_Pa", "broken_bonds",
+                                                                     "pin_travel_m"});
+    broken.emplace(outDir / "broken_bonds.csv");
+    if (s.vtkEvery > 0) vtk.emplace(outDir);
+  }
+  std::vector<double> intact;
+  if (log)
+    *log << "four-point-bending: h = " << h << " m (" << s.layers << " layers, D = " << d << " m), b = " << b
+         << " m (" << s.rows << " rows), L = " << L << " m, Li = " << li << " m, beam " << res.length << " m; "
+         << info.particleCount << " particles, " << info.bondCount << " bonds; dt = " << dt << " s, pin speed "
+         << s.pinSpeed << " m/s, sigma_c = " << s.bond.tensileStrength << " Pa, tau_c = " << s.bond.shearStrength
+         << " Pa\n";
+
+  const double sampleInterval = s.sampleInterval > 0 ? s.sampleInterval : 2e-5 * h / s.pinSpeed;
+  const long stepsPerSample = std::max(1L, std::lround(sampleInterval / dt));
+  const double maxTravel = s.maxTravel > 0 ? s.maxTravel : 0.02 * h;
+  const long maxSteps = std::lround((maxTravel / s.pinSpeed + 0.5 * s.rampTime) / dt);
+  double forceSum = 0.0;
+  long forceCount = 0;
+  long samplesAfterFailure = -1;
+  long sampleIndex = 0;
+  auto sample = [&]() {
+    FourPointBendingSample smp;
+    smp.time = world.time();
+    smp.pinForce = forceCount > 0 ? forceSum / double(forceCount) : 0.0;
+    smp.deflection = meanZ(mid) - meanZ(sup) - offset0;
+    smp.stress = stressPerForce * smp.pinForce;
+    smp.pinTravel = driver.travel(world.time());
+    smp.brokenBonds = bonds->brokenCount();
+    forceSum = 0.0;
+    forceCount = 0;
+    res.samples.push_back(smp);
+    if (csv) csv->row({smp.time, smp.pinForce, smp.deflection, smp.stress, double(smp.brokenBonds), smp.pinTravel});
+    if (broken) broken->write(*bonds);
+    if (vtk && sampleIndex % s.vtkEvery == 0) {
+      bonds->intactBondsPerParticle(st.size(), intact);
+      vtk->write(smp.time, st, {{"intact_bonds", &intact}});
+    }
+    ++sampleIndex;
+    if (smp.stress > res.flexuralStrength) {
+      res.flexuralStrength = smp.stress;
+      res.peakTime = smp.time;
+      res.deflectionAtPeak = smp.deflection;
+    }
+    if (res.firstBreakTime < 0 && smp.brokenBonds > 0) {
+      res.firstBreakTime = bonds->events().front().time;
+      res.stressAtFirstBreak = smp.stress;
+    }
+    if (!res.failed && smp.brokenBonds > 0 && smp.stress < 0.5 * res.flexuralStrength) {
+      res.failed = true;
+      samplesAfterFailure = 0;
+    } else if (samplesAfterFailure >= 0) {
+      ++samplesAfterFailure;
+    }
+  };
+  Progress progress(log, "four-point-bending", maxSteps * dt, log == nullptr);
+  sample();
+  for (long step = 1; step <= maxSteps; ++step) {
+    world.step();
+    double f = 0.0;
+    for (btRigidBody* p : pins) f -= world.iceWrench(*p).force.z();
+    forceSum += f;
+    ++forceCount;
+    if (step % stepsPerSample == 0 || step == maxSteps) {
+      ps.checkFinite(world.time());
+      sample();
+      progress.update(world.time(), "stress " + std::to_string(res.samples.back().stress * 1e-6) + " MPa");
+      if (s.stopAfterFailure && samplesAfterFailure >= 10) break;
+    }
+  }
+  progress.finish(world.time());
+
+  // Eq. 10 from the linear range: 10 % .. 50 % of the peak, before the peak
+  std::vector<double> sig, def;
+  for (const auto& smp : res.samples) {
+    if (smp.time > res.peakTime) break;
+    if (smp.stress >= 0.1 * res.flexuralStrength && smp.stress <= 0.5 * res.flexuralStrength) {
+      sig.push_back(smp.stress);
+      def.push_back(smp.deflection);
+    }
+  }
+  const double m = slope(sig, def);  // [m/Pa]
+  const double c = 0.5 * (L - li);
+  res.beamModulus = m > 0 ? (3.0 * L * L - 4.0 * c * c) / (12.0 * h * m) : 0.0;
+  res.brokenBonds = bonds->brokenCount();
+  for (const auto& e : bonds->events()) {
+    if (e.mode == ice::BondFailureMode::Tension) ++res.tensionBreaks;
+    if (e.mode == ice::BondFailureMode::Shear) ++res.shearBreaks;
+  }
+  res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+
+  if (!outDir.empty()) {
+    SummaryWriter sum(outDir / "summary.ini", "IceBond four-point bending (Jang & Kim 2021 Eq. 9-10)");
+    sum.add("flexural_strength_Pa", res.flexuralStrength, "peak of sigma = 3 F (L - Li) / (2 b h^2), Eq. 9");
+    sum.add("beam_modulus_Pa", res.beamModulus, "Eq. 10 from the slope of deflection vs sigma at 10-50 % of the peak");
+    sum.add("support_span_m", L, "L");
+    sum.add("loading_span_m", li, "Li");
+    sum.add("width_m", b, "b = D (1 + (rows - 1) sqrt(3)/2)");
+    sum.add("thickness_m", h, "h");
+    sum.add("particle_diameter_m", d, "Eq. 8");
+    sum.add("beam_length_m", res.length);
+    sum.add("particles", double(res.particles));
+    sum.add("bonds", double(res.bonds));
+    sum.add("broken_bonds", double(res.brokenBonds));
+    sum.add("tension_breaks", double(res.tensionBreaks));
+    sum.add("shear_breaks", double(res.shearBreaks));
+    sum.add("bond_strength_Pa", s.bond.tensileStrength, "sigma_c");
+    sum.add("bond_shear_strength_Pa", s.bond.shearStrength, "tau_c");
+    sum.add("bond_damping", s.bond.dampingRatio);
+    sum.add("pin_speed_m_per_s", s.pinSpeed);
+    sum.add("time_step_s", dt);
+    sum.add("peak_time_s", res.peakTime);
+    sum.add("deflection_at_peak_m", res.deflectionAtPeak);
+    sum.add("first_break_time_s", res.firstBreakTime);
+    sum.add("stress_at_first_break_Pa", res.stressAtFirstBreak);
+    sum.add("failed", res.failed ? "true" : "false", "the stress fell below half its peak after bonds broke");
+    sum.add("wall_s", res.wallSeconds);
+  }
+  if (log)
+    *log << std::setprecision(6) << "four-point-bending: flexural strength " << res.flexuralStrength * 1e-6
+         << " MPa at t = " << res.peakTime << " s (deflection " << res.deflectionAtPeak * 1e3
+         << " mm), beam modulus " << res.beamModulus * 1e-9 << " GPa, " << res.brokenBonds << " broken bonds ("
+         << res.tensionBreaks << " tension, " << res.shearBreaks << " shear)" << (res.failed ? "" : ", NO FAILURE")
+         << ", wall " << res.wallSeconds << " s\n";
+  if (log) {
+    *log << "phases:";
+    for (int ph = 0; ph < btx::PhaseTimings::Count; ++ph)
+      *log << " " << btx::PhaseTimings::name(ph) << "=" << std::setprecision(3) << world.timings().seconds[ph] << "s";
+    *log << "\n";
+  }
+  return res;
+}
+
+namespace {
+
+void declareBending(Parameters& p) {
+  p.positive("thickness", 2.0, "m", "beam (ice) thickness h; particle diameter from Eq. 8");
+  p.integer("layers", 3, "close-packed layers w", 2, 50);
+  p.integer("rows", 4, "close-packed rows across the width (b = D (1 + (rows-1) sqrt(3)/2))", 1, 200);
+  p.real("support-span", 0.0, "m", "support span L (0: 8 h)", 0.0, 1e4);
+  p.real("loading-span", 0.0, "m", "loading-pin span Li (0: L/3)", 0.0, 1e4);
+  p.real("overhang", 0.0, "m", "beam length beyond each support (0: 1.5 D)", 0.0, 1e3);
+  p.real("pin-radius", 0.0, "m", "radius of supports and pins (0: h/4)", 0.0, 100.0);
+  p.real("pin-speed", 0.01, "m/s", "upward speed of the loading pins (paper: 0.001)", 0.0, 10.0, false, true);
+  p.real("ramp-time", 0.2, "s", "smooth start of the pins", 0.0, 1e3);
+  p.real("dt", 0.0, "s", "time step (0: the bonded lattice's advised step)", 0.0, 1.0);
+  p.real("output-interval", 0.0, "s", "sample interval of the time series (0: 2e-5 h / pin-speed)", 0.0, 1e3);
+  p.real("max-travel", 0.0, "m", "stop after this pin travel (0: 0.02 h)", 0.0, 100.0);
+  p.real("gravity", 0.0, "m/s^2", "gravity (0: weightless beam as in Eq. 9)", 0.0, 100.0);
+  p.positive("bond-strength", 0.49e6, "Pa", "critical bond stress sigma_c (also tau_c unless bond-shear-strength is set)");
+  p.positive("bond-shear-strength", 0.49e6, "Pa", "critical bond shear stress tau_c (default: bond-strength)");
+  p.real("bond-damping", 0.1, "-", "viscous bond damping ratio zeta", 0.0, 10.0);
+  p.real("bond-radius-multiplier", 1.0, "-", "lambda, bond radius = lambda min(Ri, Rj)", 0.0, 10.0, false, true);
+  p.text("bond-normal-stress", "tension-only", "sigma = -Fn/A + |M|R/I (tension-only) or |Fn|/A + |M|R/I (absolute, seed Eq. 7)",
+         {"tension-only", "absolute"});
+  p.text("stop-after-failure", "yes", "stop once the stress fell below half its peak", {"yes", "no"});
+  declareMaterial(p, "ice", ice::defaultIce());
+  declareMaterial(p, "pin", ice::defaultSteel());
+}
+
+FourPointBendingSetup readBending(const Parameters& p) {
+  FourPointBendingSetup s;
+  s.thickness = p.getReal("thickness");
+  s.layers = int(p.getInteger("layers"));
+  s.rows = int(p.getInteger("rows"));
+  s.supportSpan = p.getReal("support-span");
+  s.loadingSpan = p.getReal("loading-span");
+  s.overhang = p.getReal("overhang");
+  s.pinRadius = p.getReal("pin-radius");
+  s.pinSpeed = p.getReal("pin-speed");
+  s.rampTime = p.getReal("ramp-time");
+  s.timeStep = p.getReal("dt");
+  s.sampleInterval = p.getReal("output-interval");
+  s.maxTravel = p.getReal("max-travel");
+  s.gravity = p.getReal("gravity");
+  s.ice = readMaterial(p, "ice", "ice");
+  s.pin = readMaterial(p, "pin", "pin");
+  s.bond.youngsModulus = s.ice.youngsModulus;
+  s.bond.poissonRatio = s.ice.poissonRatio;
+  s.bond.tensileStrength = p.getReal("bond-strength");
+  s.bond.shearStrength = p.isSet("bond-shear-strength") ? p.getReal("bond-shear-strength") : s.bond.tensileStrength;
+  s.bond.dampingRatio = p.getReal("bond-damping");
+  s.bond.radiusMultiplier = p.getReal("bond-radius-multiplier");
+  s.normalStress = p.getText("bond-normal-stress") == "absolute" ? ice::NormalStressMeasure::Absolute
+                                                                  : ice::NormalStressMeasure::TensionOnly;
+  s.stopAfterFailure = p.getText("stop-after-failure") == "yes";
+  return s;
+}
+
+int runBendingScene(const RunContext& ctx) {
+  FourPointBendingSetup s = readBending(ctx.params);
+  s.vtkEvery = ctx.vtkEvery;
+  runFourPointBending(s, ctx.outDir, ctx.quiet ? nullptr : ctx.log);
+  if (ctx.log) *ctx.log << "wrote " << (ctx.outDir / "timeseries.csv").string() << ", broken_bonds.csv, summary.ini, scene.ini\n";
+  return 0;
+}
+
+const SceneRegistrar kBending(SceneDefinition{
+    "four-point-bending", "bonded ice beam between supports and rising loading pins (calibrates sigma_c; Eq. 9-10)",
+    declareBending, runBendingScene});
+
+}  // namespace
+}  // namespace icebond::scenes
