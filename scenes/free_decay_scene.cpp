@@ -77,11 +77,15 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
     sc.density = water.density;
     sc.gravity = water.gravity;
     sc.length = s.wamitLength;
-    wamit = hydro::readWamitRadiation(s.wamitRoot + ".1", sc);
-    if (!wamit->hasInfinite)
-      throw ParameterError("parameter 'wamit': " + s.wamitRoot + ".1 has no PER = 0 (A_inf) rows");
-    def.addedMassInfinite = wamit->addedMassInfinite;
-    stiffness = hydro::readWamitHydrostatics(s.wamitRoot + ".hst", sc);
+    try {
+      wamit = hydro::readWamitRadiation(s.wamitRoot + ".1", sc);
+      if (!wamit->hasInfinite)
+        throw ParameterError("parameter 'wamit': " + s.wamitRoot + ".1 has no PER = 0 (A_inf) rows");
+      def.addedMassInfinite = wamit->addedMassInfinite;
+      stiffness = hydro::readWamitHydrostatics(s.wamitRoot + ".hst", sc);
+    } catch (const hydro::WamitFormatError& e) {
+      throw ParameterError("parameter 'wamit' = '" + s.wamitRoot + "': " + e.what());
+    }
   }
   btx::HullBody& hull = btx::HullBody::create(world, def);
   if (s.nonlinearHydrostatics) {
