@@ -23,6 +23,7 @@
 // tangential displacement relative to i at the bond centre over the step and dTh = (wj - wi) dt.
 // Pure functions: kinematics in, new bond state and particle loads out. Eigen only.
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
 #include <algorithm>
 #include <cmath>
 

@@ -151,12 +151,29 @@ FourPointBendingResult runFourPointBending(const FourPointBendingSetup& s, const
   const double yc = 0.5 * (info.lower.y() + info.upper.y());
   const double halfLength = 0.5 * (info.upper.y() - info.lower.y()) + pinRadius;
 
-  // supports on top (fixed), loading pins below (driven upward), all just touching
+  // supports on top (fixed), loading pins below (driven upward), each placed so that it just touches
+  // the nearest sphere (the lattice surface is not flat: between two spheres a cylinder would hang
+  // up to ~R + r - sqrt((R + r)^2 - (D/2)^2) short of it)
+  const auto& pos = ps.store().position;
+  const double reach = 0.5 * d + pinRadius;
+  auto touchingHeight = [&](double x, bool above) {
+    double best = above ? -1e300 : 1e300;
+    for (const auto& c : pos) {
+      const double dx = std::abs(c.x() - x);
+      if (dx >= reach) continue;
+      const double dz = std::sqrt(reach * reach - dx * dx);
+      best = above ? std::max(best, c.z() + dz) : std::min(best, c.z() - dz);
+    }
+    return best;
+  };
   std::vector<btRigidBody*> pins;
-  for (double sign : {-1.0, 1.0})
-    addCylinder(world, pinRadius, halfLength, {xc + sign * 0.5 * L, yc, info.topZ + pinRadius}, s.pin);
   for (double sign : {-1.0, 1.0}) {
-    btRigidBody& p = addCylinder(world, pinRadius, halfLength, {xc + sign * 0.5 * li, yc, info.bottomZ - pinRadius}, s.pin);
+    const double x = xc + sign * 0.5 * L;
+    addCylinder(world, pinRadius, halfLength, {x, yc, touchingHeight(x, true)}, s.pin);
+  }
+  for (double sign : {-1.0, 1.0}) {
+    const double x = xc + sign * 0.5 * li;
+    btRigidBody& p = addCylinder(world, pinRadius, halfLength, {x, yc, touchingHeight(x, false)}, s.pin);
     world.markExternallyIntegrated(p);
     pins.push_back(&p);
   }

@@ -1,0 +1,157 @@
+// Scene four-point-bending (scenes/four_point_bending_scene.h): the peak flexural stress of Eq. 9 does
+// not depend on the pin speed (0.02 vs 0.01 m/s) nor on the bond damping in the range used (0.1 vs
+// 0.3), each within 3 %; the CLI run writes summary.ini, timeseries.csv with broken_bonds and
+// broken_bonds.csv; bad input is a clear error. A short beam keeps the test quick: the paper's section
+// (4 rows x 3 layers, b x h = 2.73 x 2.0 m), L = 12 m = 6 h, Li = 4 m, sigma_c = 0.32 MPa.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#ifdef ICEBOND_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+#include "ice/validation.h"
+#include "scenes/four_point_bending_scene.h"
+
+namespace fs = std::filesystem;
+using namespace icebond::scenes;
+
+namespace {
+
+struct OneThread {  // a 228-particle beam: one thread is fastest (and fair on a shared machine)
+#ifdef ICEBOND_HAVE_OPENMP
+  int previous = omp_get_max_threads();
+  OneThread() { omp_set_num_threads(1); }
+  ~OneThread() { omp_set_num_threads(previous); }
+#endif
+};
+
+FourPointBendingSetup shortBeam() {
+  FourPointBendingSetup s;
+  s.thickness = 2.0;
+  s.rows = 4;
+  s.supportSpan = 12.0;
+  s.loadingSpan = 4.0;
+  s.pinSpeed = 0.02;
+  s.bond.tensileStrength = s.bond.shearStrength = 0.32e6;
+  s.bond.dampingRatio = 0.1;
+  return s;
+}
+
+struct Cli {
+  int code;
+  std::string output;
+};
+Cli cli(const std::string& args) {
+  const std::string cmd = std::string(ICEBOND_CLI_PATH) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int status = pipe ? pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::map<std::string, std::string> readIni(const fs::path& file) {
+  std::map<std::string, std::string> m;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto eq = line.find('=');
+    if (eq != std::string::npos) m[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST(FourPointBending, PeakStressDoesNotDependOnPinSpeedOrBondDamping) {
+  const OneThread oneThread;
+  FourPointBendingSetup s = shortBeam();
+  const FourPointBendingResult fast = runFourPointBending(s);
+  s.pinSpeed = 0.01;
+  const FourPointBendingResult slow = runFourPointBending(s);
+  s = shortBeam();
+  s.bond.dampingRatio = 0.3;
+  const FourPointBendingResult damped = runFourPointBending(s);
+  std::printf("four-point bending (L = 12 m, Li = 4 m, b x h = %.3f x %.1f m, %zu particles, %zu bonds, dt = %.3g s):\n"
+              "  v = 0.02 m/s, zeta 0.1: sigma_f = %.4f MPa, E = %.3f GPa, %zu broken (wall %.1f s)\n"
+              "  v = 0.01 m/s, zeta 0.1: sigma_f = %.4f MPa, E = %.3f GPa, %zu broken (wall %.1f s)\n"
+              "  v = 0.02 m/s, zeta 0.3: sigma_f = %.4f MPa, E = %.3f GPa, %zu broken (wall %.1f s)\n",
+              fast.width, fast.thickness, fast.particles, fast.bonds, fast.timeStep, fast.flexuralStrength * 1e-6,
+              fast.beamModulus * 1e-9, fast.brokenBonds, fast.wallSeconds, slow.flexuralStrength * 1e-6,
+              slow.beamModulus * 1e-9, slow.brokenBonds, slow.wallSeconds, damped.flexuralStrength * 1e-6,
+              damped.beamModulus * 1e-9, damped.brokenBonds, damped.wallSeconds);
+  ASSERT_TRUE(fast.failed);
+  ASSERT_TRUE(slow.failed);
+  ASSERT_TRUE(damped.failed);
+  EXPECT_NEAR(slow.flexuralStrength / fast.flexuralStrength, 1.0, 0.03);
+  EXPECT_NEAR(damped.flexuralStrength / fast.flexuralStrength, 1.0, 0.03);
+  // the beam modulus of Eq. 10 likewise
+  EXPECT_NEAR(slow.beamModulus / fast.beamModulus, 1.0, 0.03);
+  EXPECT_NEAR(damped.beamModulus / fast.beamModulus, 1.0, 0.03);
+  // the first bond breaks before the peak, in tension, on the tensile (top) side
+  EXPECT_GT(fast.firstBreakTime, 0.0);
+  EXPECT_LE(fast.firstBreakTime, fast.peakTime + 1e-12);
+  EXPECT_GT(fast.tensionBreaks, 0u);
+  // Eq. 9 by hand from one sample
+  const FourPointBendingSample& p = fast.samples[fast.samples.size() / 4];
+  EXPECT_NEAR(p.stress, 3.0 * p.pinForce * (12.0 - 4.0) / (2.0 * fast.width * 4.0), 1e-9 * std::abs(p.stress) + 1e-9);
+}
+
+TEST(FourPointBending, CliWritesSummaryTimeSeriesAndBrokenBonds) {
+  const fs::path out = fs::temp_directory_path() / ("icebond_fpb_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const Cli r = cli("run four-point-bending --set bond-strength=0.32e6 --set support-span=12 --set loading-span=4 "
+                    "--set pin-speed=0.04 --threads 1 -q --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto ini = readIni(out / "summary.ini");
+  for (const char* key : {"flexural_strength_Pa", "beam_modulus_Pa", "support_span_m", "loading_span_m", "width_m",
+                          "thickness_m", "particles", "bonds", "broken_bonds"})
+    EXPECT_TRUE(ini.count(key)) << "summary.ini lacks " << key;
+  EXPECT_NEAR(std::stod(ini.at("support_span_m")), 12.0, 1e-9);
+  EXPECT_NEAR(std::stod(ini.at("width_m")), 2.733, 1e-3);
+  EXPECT_GT(std::stod(ini.at("flexural_strength_Pa")), 0.32e6);
+  EXPECT_GT(std::stod(ini.at("broken_bonds")), 0.0);
+  std::ifstream ts(out / "timeseries.csv");
+  std::string header;
+  std::getline(ts, header);
+  EXPECT_EQ(header, "time_s,pin_force_N,deflection_m,flexural_stress_Pa,broken_bonds,pin_travel_m");
+  std::ifstream bb(out / "broken_bonds.csv");
+  std::getline(bb, header);
+  EXPECT_EQ(header, "time_s,particle_i,particle_j,x_m,y_m,z_m,mode,sigma_Pa,tau_Pa");
+  std::string row;
+  std::size_t rows = 0;
+  bool tension = false;
+  while (std::getline(bb, row)) {
+    ++rows;
+    tension = tension || row.find(",tension,") != std::string::npos;
+  }
+  EXPECT_EQ(double(rows), std::stod(ini.at("broken_bonds")));
+  EXPECT_TRUE(tension);
+  // shear strength follows sigma_c unless set
+  EXPECT_NEAR(std::stod(ini.at("bond_shear_strength_Pa")), 0.32e6, 1e-6);
+  fs::remove_all(out);
+}
+
+TEST(FourPointBending, BadInputNamesTheParameterAndRange) {
+  const Cli r = cli("run four-point-bending --set bond-strength=-5 --out /tmp/icebond_fpb_bad -q");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("bond-strength"), std::string::npos) << r.output;
+  const Cli c = cli("calibrate --flexural-strength 0.75e6 --layers 1");
+  EXPECT_EQ(c.code, 2);
+  EXPECT_NE(c.output.find("layers"), std::string::npos) << c.output;
+  FourPointBendingSetup s = shortBeam();
+  s.supportSpan = 6.0;
+  s.loadingSpan = 8.0;
+  EXPECT_THROW(runFourPointBending(s), icebond::ParameterError);
+}
