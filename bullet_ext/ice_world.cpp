@@ -43,13 +43,37 @@ struct IceWorld::IceBody {
   std::vector<Leaf> leaves;
   Wrench wrench;
   std::size_t contacts = 0;
-  // tangential-spring history, sorted by key = (leaf << 32) | particle
-  std::vector<std::uint64_t> keys, nextKeys;
-  std::vector<Eigen::Vector3d> springs, nextSprings;
+  // Tangential-spring history, O(contacts) per step with no sort: the contacts of the previous
+  // step (leaf, particle, spring) with, per particle, the first of its contacts and a chain.
+  struct ContactList {
+    std::vector<std::uint32_t> particle, leaf;
+    std::vector<Eigen::Vector3d> spring;
+    std::vector<std::int32_t> next;  // next contact of the same particle, -1 at the end
+    void clear() { particle.clear(); leaf.clear(); spring.clear(); next.clear(); }
+  };
+  ContactList previous, current;
+  std::vector<std::int32_t> firstContact;  // (particles) index into previous, -1: none
   // per-candidate scratch (reused every step: no allocation in steady state)
   std::vector<std::uint32_t> candidates;
   std::vector<std::uint8_t> touching;
   std::vector<Eigen::Vector3d> force, arm, spring;
+
+  Eigen::Vector3d previousSpring(std::uint32_t particleIndex, std::uint32_t leafIndex) const {
+    for (std::int32_t k = firstContact[particleIndex]; k >= 0; k = previous.next[k])
+      if (previous.leaf[k] == leafIndex) return previous.spring[k];
+    return Eigen::Vector3d::Zero();
+  }
+  // current becomes previous and is indexed by particle
+  void rotateHistory() {
+    for (std::uint32_t p : previous.particle) firstContact[p] = -1;
+    std::swap(previous, current);
+    current.clear();
+    previous.next.assign(previous.particle.size(), -1);
+    for (std::size_t k = previous.particle.size(); k-- > 0;) {
+      previous.next[k] = firstContact[previous.particle[k]];
+      firstContact[previous.particle[k]] = std::int32_t(k);
+    }
+  }
 };
 
 namespace {
@@ -185,35 +209,33 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
   }
   b.wrench = Wrench{};
   b.contacts = 0;
-  b.nextKeys.clear();
-  b.nextSprings.clear();
-  for (std::size_t leafIndex = 0; leafIndex < b.leaves.size(); ++leafIndex) {
+  if (b.firstContact.size() != store.size()) {
+    b.firstContact.assign(store.size(), -1);  // particles were added: start the history afresh
+    b.previous.clear();
+  }
+  for (std::uint32_t leafIndex = 0; leafIndex < b.leaves.size(); ++leafIndex) {
     const IceBody::Leaf& leaf = b.leaves[leafIndex];
-    const btTransform pose = bodyPose * leaf.local;
+    const PreparedShape shape = prepareShape(*leaf.shape, bodyPose * leaf.local);
     btVector3 aabbMin, aabbMax;
-    leaf.shape->getAabb(pose, aabbMin, aabbMax);
-    if (leaf.shape->getShapeType() == STATIC_PLANE_PROXYTYPE) planeBounds(*leaf.shape, pose, aabbMin, aabbMax);
+    leaf.shape->getAabb(shape.pose, aabbMin, aabbMax);
+    if (leaf.shape->getShapeType() == STATIC_PLANE_PROXYTYPE) planeBounds(*leaf.shape, shape.pose, aabbMin, aabbMax);
     const Eigen::Vector3d pad = Eigen::Vector3d::Constant(reach);
+    // candidates in grid-cell order: a deterministic order that needs no sort
     b.candidates.clear();
     m_particles.neighbors().forEachParticleNear(toEigen(aabbMin) - pad, toEigen(aabbMax) + pad,
                                                 [&](std::uint32_t i) { b.candidates.push_back(i); });
-    std::sort(b.candidates.begin(), b.candidates.end());
     const long nc = long(b.candidates.size());
     b.touching.resize(nc);
     b.force.resize(nc);
     b.arm.resize(nc);
     b.spring.resize(nc);
-    const std::uint64_t leafKey = std::uint64_t(leafIndex) << 32;
 #pragma omp parallel for schedule(dynamic, 64) if (nc > 256)
     for (long c = 0; c < nc; ++c) {
       const std::uint32_t i = b.candidates[c];
-      const SphereContact sc = sphereVsShape(store.position[i], store.radius[i], *leaf.shape, pose);
+      const SphereContact sc = sphereVsShape(store.position[i], store.radius[i], shape);
       b.touching[c] = sc.touching;
       if (!sc.touching) continue;
-      const std::uint64_t key = leafKey | i;
-      const auto it = std::lower_bound(b.keys.begin(), b.keys.end(), key);
-      Eigen::Vector3d spring = (it != b.keys.end() && *it == key) ? b.springs[it - b.keys.begin()]
-                                                                  : Eigen::Vector3d::Zero();
+      Eigen::Vector3d spring = b.previousSpring(i, leafIndex);
       const Eigen::Vector3d arm = -(store.radius[i] - 0.5 * sc.overlap) * sc.normal;  // centre -> contact
       const Eigen::Vector3d point = store.position[i] + arm;
       const Eigen::Vector3d vRel =
@@ -225,7 +247,7 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
       b.arm[c] = arm;
       b.spring[c] = spring;
     }
-    // apply in candidate (particle index) order: deterministic sums
+    // apply in candidate order: deterministic sums
     for (long c = 0; c < nc; ++c) {
       if (!b.touching[c]) continue;
       const std::uint32_t i = b.candidates[c];
@@ -234,13 +256,13 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
       const Eigen::Vector3d point = store.position[i] + b.arm[c];
       b.wrench.force -= b.force[c];
       b.wrench.torqueAboutCom += (point - com).cross(-b.force[c]);
-      b.nextKeys.push_back(leafKey | i);
-      b.nextSprings.push_back(b.spring[c]);
+      b.current.particle.push_back(i);
+      b.current.leaf.push_back(leafIndex);
+      b.current.spring.push_back(b.spring[c]);
       ++b.contacts;
     }
   }
-  b.keys.swap(b.nextKeys);
-  b.springs.swap(b.nextSprings);
+  b.rotateHistory();
 }
 
 void IceWorld::computeBodyContacts(double dt) {

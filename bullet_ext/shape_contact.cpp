@@ -32,9 +32,9 @@ SphereContact fromSignedDistance(double signedDistance, double radius, const Eig
   return c;
 }
 
-SphereContact vsBox(const Eigen::Vector3d& centre, double radius, const btBoxShape& box, const btTransform& tr) {
-  const Eigen::Isometry3d t = toEigen(tr);
-  const Eigen::Vector3d local = t.inverse() * centre;
+SphereContact vsBox(const Eigen::Vector3d& centre, double radius, const btBoxShape& box, const PreparedShape& ps) {
+  const Eigen::Isometry3d& t = ps.toWorld;
+  const Eigen::Vector3d local = ps.toLocal * centre;
   const Eigen::Vector3d h = toEigen(box.getHalfExtentsWithMargin());
   const Eigen::Vector3d clamped = local.cwiseMax(-h).cwiseMin(h);
   const Eigen::Vector3d d = local - clamped;
@@ -57,9 +57,9 @@ SphereContact vsBox(const Eigen::Vector3d& centre, double radius, const btBoxSha
 }
 
 SphereContact vsPlane(const Eigen::Vector3d& centre, double radius, const btStaticPlaneShape& plane,
-                      const btTransform& tr) {
-  const Eigen::Isometry3d t = toEigen(tr);
-  const Eigen::Vector3d local = t.inverse() * centre;
+                      const PreparedShape& ps) {
+  const Eigen::Isometry3d& t = ps.toWorld;
+  const Eigen::Vector3d local = ps.toLocal * centre;
   const Eigen::Vector3d n = toEigen(plane.getPlaneNormal()).normalized();
   const double dist = n.dot(local) - plane.getPlaneConstant();
   return fromSignedDistance(dist, radius, t.linear() * n, t * Eigen::Vector3d(local - dist * n));
@@ -67,10 +67,10 @@ SphereContact vsPlane(const Eigen::Vector3d& centre, double radius, const btStat
 
 // Solid of revolution about local axis `up` whose half-section in (rho, z) is the convex polygon
 // (0, zb) (rb, zb) (rt, zt) (0, zt): cylinders, cones and cone frustums. Exact distance.
-SphereContact vsRevolved(const Eigen::Vector3d& centre, double radius, const btTransform& tr, int up, double zb,
+SphereContact vsRevolved(const Eigen::Vector3d& centre, double radius, const PreparedShape& ps, int up, double zb,
                          double rb, double zt, double rt) {
-  const Eigen::Isometry3d t = toEigen(tr);
-  const Eigen::Vector3d local = t.inverse() * centre;
+  const Eigen::Isometry3d& t = ps.toWorld;
+  const Eigen::Vector3d local = ps.toLocal * centre;
   Eigen::Vector3d axis = Eigen::Vector3d::Zero();
   axis[up] = 1.0;
   const double z = local[up];
@@ -137,38 +137,53 @@ SphereContact vsConvex(const Eigen::Vector3d& centre, double radius, const btCon
 
 }  // namespace
 
+PreparedShape prepareShape(const btCollisionShape& shape, const btTransform& shapeToWorld) {
+  PreparedShape p;
+  p.shape = &shape;
+  p.pose = shapeToWorld;
+  p.toWorld = toEigen(shapeToWorld);
+  p.toLocal = p.toWorld.inverse(Eigen::Isometry);
+  return p;
+}
+
 SphereContact sphereVsShape(const Eigen::Vector3d& centre, double radius, const btCollisionShape& shape,
                             const btTransform& shapeToWorld) {
+  return sphereVsShape(centre, radius, prepareShape(shape, shapeToWorld));
+}
+
+SphereContact sphereVsShape(const Eigen::Vector3d& centre, double radius, const PreparedShape& ps) {
+  const btCollisionShape& shape = *ps.shape;
+  const btTransform& shapeToWorld = ps.pose;
   switch (shape.getShapeType()) {
     case SPHERE_SHAPE_PROXYTYPE: {
       const auto& s = static_cast<const btSphereShape&>(shape);
-      const Eigen::Vector3d c = toEigen(shapeToWorld.getOrigin());
+      const Eigen::Vector3d c = ps.toWorld.translation();
       const Eigen::Vector3d d = centre - c;
       const double dist = d.norm();
       const Eigen::Vector3d n = dist > 0 ? Eigen::Vector3d(d / dist) : Eigen::Vector3d::UnitZ();
       return fromSignedDistance(dist - s.getRadius(), radius, n, c + s.getRadius() * n);
     }
     case BOX_SHAPE_PROXYTYPE:
-      return vsBox(centre, radius, static_cast<const btBoxShape&>(shape), shapeToWorld);
+      return vsBox(centre, radius, static_cast<const btBoxShape&>(shape), ps);
     case CYLINDER_SHAPE_PROXYTYPE: {
       const auto& c = static_cast<const btCylinderShape&>(shape);
       const int up = c.getUpAxis();
       const double h = c.getHalfExtentsWithMargin()[up];
-      return vsRevolved(centre, radius, shapeToWorld, up, -h, c.getRadius(), h, c.getRadius());
+      return vsRevolved(centre, radius, ps, up, -h, c.getRadius(), h, c.getRadius());
     }
     case CONE_SHAPE_PROXYTYPE: {
       // the geometric cone (apex at +height/2); Bullet's collision margin is not added
       const auto& c = static_cast<const btConeShape&>(shape);
       const double h = 0.5 * c.getHeight();
-      return vsRevolved(centre, radius, shapeToWorld, c.getConeUpIndex(), -h, c.getRadius(), h, 0.0);
+      return vsRevolved(centre, radius, ps, c.getConeUpIndex(), -h, c.getRadius(), h, 0.0);
     }
     case CUSTOM_CONVEX_SHAPE_TYPE:
       if (const auto* f = dynamic_cast<const ConeFrustumShape*>(&shape))
-        return vsRevolved(centre, radius, shapeToWorld, 2, -f->halfHeight(), f->bottomRadius(), f->halfHeight(),
+        return vsRevolved(centre, radius, ps, 2, -f->halfHeight(), f->bottomRadius(), f->halfHeight(),
                           f->topRadius());
       return vsConvex(centre, radius, static_cast<const btConvexShape&>(shape), shapeToWorld);
     case STATIC_PLANE_PROXYTYPE:
-      return vsPlane(centre, radius, static_cast<const btStaticPlaneShape&>(shape), shapeToWorld);
+      return vsPlane(centre, radius, static_cast<const btStaticPlaneShape&>(shape), ps);
     default:
       if (shape.isConvex()) return vsConvex(centre, radius, static_cast<const btConvexShape&>(shape), shapeToWorld);
       throw std::invalid_argument(std::string("ice contact: unsupported Bullet shape '") + shape.getName() +

@@ -2,6 +2,7 @@
 // Sphere-vs-Bullet-shape distance queries for ice–body contact (step phase 5).
 // Analytic for spheres, boxes and static planes; GJK/EPA (Bullet's own) for every other convex shape.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <LinearMath/btTransform.h>
 
 class btCollisionShape;
@@ -24,5 +25,16 @@ struct SphereContact {
 // margin part of its surface (accuracy ~1e-6 m in distance, ~1e-4 in the normal).
 SphereContact sphereVsShape(const Eigen::Vector3d& centre, double radius, const btCollisionShape& shape,
                             const btTransform& shapeToWorld);
+
+// A shape at a pose with its transforms precomputed, for many queries against one pose (a body's
+// leaf shape in one step).
+struct PreparedShape {
+  const btCollisionShape* shape = nullptr;
+  btTransform pose;                                           // shape -> world
+  Eigen::Isometry3d toWorld = Eigen::Isometry3d::Identity();  // shape -> world
+  Eigen::Isometry3d toLocal = Eigen::Isometry3d::Identity();  // world -> shape
+};
+PreparedShape prepareShape(const btCollisionShape& shape, const btTransform& shapeToWorld);
+SphereContact sphereVsShape(const Eigen::Vector3d& centre, double radius, const PreparedShape& shape);
 
 }  // namespace icebond::btx

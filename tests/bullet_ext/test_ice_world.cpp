@@ -70,7 +70,10 @@ double slopeAcceleration(double thetaDeg, double mu, bool rotationLocked, double
     const Eigen::Vector3d contactVelocity = st.velocity[0] + st.angularVelocity[0].cross(-r * normal);
     *slip = contactVelocity.norm();
   }
-  return (v1 - v0) / 0.5;
+  const double a = (v1 - v0) / 0.5;
+  ::testing::Test::RecordProperty("acceleration_" + std::to_string(int(thetaDeg)) + (rotationLocked ? "_locked" : "_free"),
+                                  std::to_string(a));
+  return a;
 }
 constexpr double g = 9.80665;
 }  // namespace
