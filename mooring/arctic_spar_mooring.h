@@ -36,7 +36,7 @@ struct ArcticSparMooringDesignInputs {
   double fairleadRadius = 18.0;               // [m]
   double fairleadZ = -70.0;                   // [m]
   double groundedLengthAtRest = 300.0;        // chain on the seabed at rest, every line [m]
-  int segmentCount = 40;                      // lumped-mass segments per line [-]
+  int segmentCount = 80;                      // lumped-mass segments per line (8.6 m each) [-]
   // targets
   double surgePeriod = 272.3;                 // [s]
   double line8TensionTarget = 3.33e6;         // at the mean offset [N]
