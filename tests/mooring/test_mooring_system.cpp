@@ -253,3 +253,41 @@ TEST(MooringSystem, Oc3HywindStiffnessMatchesThePublishedLinearisedValues) {
   EXPECT_NEAR(k(4, 4), 3.111e8, 0.005 * 3.111e8);
   EXPECT_NEAR(k(5, 5), 1.156e7, 0.005 * 1.156e7);
 }
+
+TEST(MooringSystem, SubSteppingGivesTheSameTensionsForAnyHullStep) {
+  // prescribed surge x = 0.5 m (1 - cos(2 pi t / 10 s)) for 10 s: hull steps of 1e-4 s (one line step per hull
+  // step) and 0.05 s (many sub-steps with interpolated fairleads) give the same tension history
+  auto run = [](double dt, std::vector<double>& samples) {
+    auto config = spread(6, MooringModel::LumpedMass, 20);
+    for (auto& l : config.lines) l.properties.internalDampingRatio = 0.5;  // no ringing axial waves
+    MooringSystem system(config);
+    system.settle(Eigen::Isometry3d::Identity(), 10.0, 1.0);
+    const double omega = 2 * M_PI / 10.0;
+    auto at = [&](double t) {
+      return stateAt(t, {0.5 * (1 - std::cos(omega * t)), 0, 0}, {0.5 * omega * std::sin(omega * t), 0, 0});
+    };
+    const int steps = static_cast<int>(std::lround(10.0 / dt));
+    const int every = static_cast<int>(std::lround(0.5 / dt));
+    for (int k = 0; k < steps; ++k) {
+      const HullState s0 = at(k * dt), s1 = at((k + 1) * dt);
+      system.wrench(s0);
+      system.advance(s0, s1, dt);
+      if ((k + 1) % every == 0) samples.push_back(system.values()[0]);
+    }
+    return system.lineTimeStep();
+  };
+  std::vector<double> fine, coarse;
+  const double lineStep = run(1e-4, fine);
+  run(0.05, coarse);
+  ASSERT_EQ(fine.size(), coarse.size());
+  ASSERT_LT(1e-4, lineStep);
+  ASSERT_GT(0.05, 5 * lineStep);  // the coarse run really sub-steps
+  double worst = 0, scale = 0;
+  for (std::size_t i = 0; i < fine.size(); ++i) {
+    worst = std::max(worst, std::abs(fine[i] - coarse[i]));
+    scale = std::max(scale, fine[i]);
+  }
+  std::printf("line step %.2e s: largest tension difference between hull steps 1e-4 s and 0.05 s: %.1f N of %.0f N\n",
+              lineStep, worst, scale);
+  EXPECT_LT(worst, 0.01 * scale);  // the O(dt) difference of line steps 1e-4 s and 8.9e-4 s
+}
