@@ -22,7 +22,8 @@ namespace icebond::scenes {
 void FourPointBendingSetup::validate() const {
   requireRange("thickness", thickness, 0.05, true, 100.0, true);
   requireRange("layers", layers, 2, true, 50, true);
-  requireRange("rows", rows, 1, true, 200, true);
+  // 1-2 rows: the narrow, asymmetric (ABA-shifted) section twists out between the cylinders
+  requireRange("rows", rows, 3, true, 200, true);
   requireRange("pin-speed", pinSpeed, 0.0, false, 10.0, true);
   requireRange("ramp-time", rampTime, 0.0, true, 1e3, true);
   requireRange("gravity", gravity, 0.0, true, 100.0, true);
@@ -339,7 +340,7 @@ namespace {
 void declareBending(Parameters& p) {
   p.positive("thickness", 2.0, "m", "beam (ice) thickness h; particle diameter from Eq. 8");
   p.integer("layers", 3, "close-packed layers w", 2, 50);
-  p.integer("rows", 4, "close-packed rows across the width (b = D (1 + (rows-1) sqrt(3)/2))", 1, 200);
+  p.integer("rows", 4, "close-packed rows across the width (b = D (1 + (rows-1) sqrt(3)/2); >= 3)", 3, 200);
   p.real("support-span", 0.0, "m", "support span L (0: 8 h)", 0.0, 1e4);
   p.real("loading-span", 0.0, "m", "loading-pin span Li (0: L/3)", 0.0, 1e4);
   p.real("overhang", 0.0, "m", "beam length beyond each support (0: 1.5 D)", 0.0, 1e3);
