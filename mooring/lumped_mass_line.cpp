@@ -45,6 +45,7 @@ void LumpedMassLine::setShape(const std::vector<Eigen::Vector3d>& positions) {
     throw std::invalid_argument("LumpedMassLine::setShape: " + std::to_string(positions.size()) +
                                 " positions for " + std::to_string(nodeCount()) + " nodes");
   m_position = positions;
+  m_forcesCurrent = false;
   for (auto& v : m_velocity) v.setZero();
   std::fill(m_onSeabed.begin(), m_onSeabed.end(), 0);
   computeForces();
@@ -73,21 +74,27 @@ void LumpedMassLine::setCatenaryShape(const Eigen::Vector3d& anchor, const Eigen
 
 void LumpedMassLine::setEndCondition(LineEnd end, EndCondition condition) {
   m_endCondition[static_cast<int>(end)] = condition;
+  m_forcesCurrent = false;
   if (condition == EndCondition::Fixed) m_velocity[endNode(end)].setZero();
 }
 
 void LumpedMassLine::setEndKinematics(LineEnd end, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
-  m_position[endNode(end)] = position;
-  m_velocity[endNode(end)] = velocity;
+  const int i = endNode(end);
+  if (m_position[i] == position && m_velocity[i] == velocity) return;
+  m_position[i] = position;
+  m_velocity[i] = velocity;
+  m_forcesCurrent = false;
 }
 
 void LumpedMassLine::setEndExternalForce(LineEnd end, const Eigen::Vector3d& force) {
   m_endExternalForce[static_cast<int>(end)] = force;
+  m_forcesCurrent = false;
 }
 
 void LumpedMassLine::setSettlingDampingRate(double rate) {
   requireNonNegative("settlingDampingRate [1/s]", rate);
   m_settlingDampingRate = rate;
+  m_forcesCurrent = false;
 }
 
 bool LumpedMassLine::isIntegrated(int node) const {
@@ -176,10 +183,12 @@ void LumpedMassLine::computeForces() {
     if (i == n) f += m_endExternalForce[1];
     m_force[i] = f;
   }
+  m_forcesCurrent = true;
 }
 
 void LumpedMassLine::step(double dt) {
-  computeForces();
+  updateForces();
+  m_forcesCurrent = false;
   const double rhoW = m_environment.waterDensity;
   const double area = m_properties.crossSectionArea();
   for (int i = 0; i <= m_segmentCount; ++i) {

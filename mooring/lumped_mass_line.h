@@ -55,7 +55,12 @@ class LumpedMassLine {
 
   // Evaluates all forces at the current state (a step does this itself).
   void computeForces();
-  // Advances free nodes by dt (forces evaluated at the start of the step); kinematic ends keep
+  // computeForces() unless the forces already belong to the current state (nothing moved or was
+  // set since the last evaluation).
+  void updateForces() {
+    if (!m_forcesCurrent) computeForces();
+  }
+  // Advances free nodes by dt (forces at the start of the step, reused if current); kinematic ends keep
   // the kinematics last set. Throws std::runtime_error if a node position becomes non-finite.
   void step(double dt);
   // Largest stable step of the scheme for this line, with a safety factor 0.5 [s].
@@ -89,6 +94,7 @@ class LumpedMassLine {
   EndCondition m_endCondition[2] = {EndCondition::Fixed, EndCondition::Kinematic};
   Eigen::Vector3d m_endExternalForce[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // [N]
   double m_settlingDampingRate = 0.0;       // [1/s]
+  bool m_forcesCurrent = false;             // the force arrays belong to the current state
 
   // state
   std::vector<Eigen::Vector3d> m_position;  // node positions (N+1) [m]

@@ -142,12 +142,13 @@ Vector6d MooringSystem::wrench(const HullState& state) {
   }
   for (int i = 0; i < lineCount(); ++i) {
     auto& line = m_lines[i];
-    if (!m_failed[i]) line.setEndKinematics(LineEnd::B, fairleadWorld(i, state.pose), fairleadVelocity(i, state));
-    line.computeForces();
     if (m_failed[i]) {
       m_topTension[i] = 0.0;
       continue;
     }
+    // usually the state advance() ended on: then the forces evaluated there are reused
+    line.setEndKinematics(LineEnd::B, fairleadWorld(i, state.pose), fairleadVelocity(i, state));
+    line.updateForces();
     const Eigen::Vector3d f = line.endForce(LineEnd::B);
     m_topTension[i] = f.norm();
     w.head<3>() += f;
@@ -170,14 +171,16 @@ void MooringSystem::advance(const HullState& start, const HullState& end, double
   for (int i = 0; i < lineCount(); ++i) {
     auto& line = m_lines[i];
     const bool driven = !m_failed[i];
+    // fairlead position and velocity interpolated linearly between the start and end hull states
     const Eigen::Vector3d p0 = fairleadWorld(i, start.pose), p1 = fairleadWorld(i, end.pose);
-    const Eigen::Vector3d v = (p1 - p0) / dt;
+    const Eigen::Vector3d v0 = fairleadVelocity(i, start), v1 = fairleadVelocity(i, end);
     for (int k = 0; k < substeps; ++k) {
-      if (driven) line.setEndKinematics(LineEnd::B, p0 + (p1 - p0) * (static_cast<double>(k) / substeps), v);
+      const double a = static_cast<double>(k) / substeps;
+      if (driven) line.setEndKinematics(LineEnd::B, p0 + (p1 - p0) * a, v0 + (v1 - v0) * a);
       line.step(h);
     }
-    if (driven) line.setEndKinematics(LineEnd::B, p1, v);
-    line.computeForces();
+    if (driven) line.setEndKinematics(LineEnd::B, p1, v1);
+    line.updateForces();
     m_topTension[i] = driven ? line.endForce(LineEnd::B).norm() : 0.0;
   }
   checkFailures(end.time);
