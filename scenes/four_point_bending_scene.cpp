@@ -274,11 +274,13 @@ FourPointBendingResult runFourPointBending(const FourPointBendingSetup& s, const
   }
   progress.finish(world.time());
 
-  // Eq. 10 from the linear range: 10 % .. 50 % of the peak, before the peak
+  // Eq. 10 from the linear range: 10 % .. 30 % of the peak, before the peak (above ~35 % the response
+  // can soften before any bond breaks: sigma_c = 0.67 MPa gives 4.90 GPa on 10-30 % but 3.91 GPa on
+  // 30-50 %; see docs/calibration.md)
   std::vector<double> sig, def;
   for (const auto& smp : res.samples) {
     if (smp.time > res.peakTime) break;
-    if (smp.stress >= 0.1 * res.flexuralStrength && smp.stress <= 0.5 * res.flexuralStrength) {
+    if (smp.stress >= 0.1 * res.flexuralStrength && smp.stress <= 0.3 * res.flexuralStrength) {
       sig.push_back(smp.stress);
       def.push_back(smp.deflection);
     }
@@ -296,7 +298,7 @@ FourPointBendingResult runFourPointBending(const FourPointBendingSetup& s, const
   if (!outDir.empty()) {
     SummaryWriter sum(outDir / "summary.ini", "IceBond four-point bending (Jang & Kim 2021 Eq. 9-10)");
     sum.add("flexural_strength_Pa", res.flexuralStrength, "peak of sigma = 3 F (L - Li) / (2 b h^2), Eq. 9");
-    sum.add("beam_modulus_Pa", res.beamModulus, "Eq. 10 from the slope of deflection vs sigma at 10-50 % of the peak");
+    sum.add("beam_modulus_Pa", res.beamModulus, "Eq. 10 from the slope of deflection vs sigma at 10-30 % of the peak");
     sum.add("support_span_m", L, "L");
     sum.add("loading_span_m", li, "Li");
     sum.add("width_m", b, "b = D (1 + (rows - 1) sqrt(3)/2)");

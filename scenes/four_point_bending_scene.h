@@ -56,7 +56,7 @@ struct FourPointBendingSample {
 
 struct FourPointBendingResult {
   double flexuralStrength = 0.0;  // peak of Eq. 9 [Pa]
-  double beamModulus = 0.0;       // Eq. 10 from the slope between 10 % and 50 % of the peak [Pa]
+  double beamModulus = 0.0;       // Eq. 10 from the slope between 10 % and 30 % of the peak [Pa]
   double peakTime = 0.0;          // [s]
   double deflectionAtPeak = 0.0;  // [m]
   double firstBreakTime = -1.0;   // [s] (-1: none)

@@ -4,7 +4,7 @@
     tools/plot_bending.py DIR [DIR ...] [--out FILE.png] [--target-strength PA ...]
 
 For every run folder DIR (timeseries.csv, summary.ini, broken_bonds.csv) it draws
-  1. pin force [kN] against mid-span deflection [mm], with the Eq. 10 fit range (10-50 % of the peak),
+  1. pin force [kN] against mid-span deflection [mm], with the Eq. 10 fit range (10-30 % of the peak),
   2. flexural stress [MPa] (Eq. 9) against time [s], with the peak, the first break and the
      optional target strengths as reference lines (the paper's Fig. 4 style),
   3. the cumulative broken-bond count against time, split into tension and shear.
@@ -89,7 +89,7 @@ def main():
         (line,) = ax1.plot(defl, force, label=label)
         if sig.size and peak > 0:
             ipeak = int(np.argmax(sig))
-            fit = (sig[: ipeak + 1] >= 0.1 * peak) & (sig[: ipeak + 1] <= 0.5 * peak)
+            fit = (sig[: ipeak + 1] >= 0.1 * peak) & (sig[: ipeak + 1] <= 0.3 * peak)
             if fit.sum() >= 2:
                 ax1.plot(defl[: ipeak + 1][fit], force[: ipeak + 1][fit], "o", ms=2, color=line.get_color())
         ax2.plot(t, sig * 1e-6, color=line.get_color(), label=run["label"])
