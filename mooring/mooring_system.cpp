@@ -207,12 +207,13 @@ void MooringSystem::failLine(int i, double time, const std::string& reason) {
 
 void MooringSystem::settle(const Eigen::Isometry3d& pose, double duration, double dampingRate) {
   requireNonNegative("settle duration [s]", duration);
-  const int steps = static_cast<int>(std::ceil(duration / m_lineTimeStep));
   for (int i = 0; i < lineCount(); ++i) {
     auto& line = m_lines[i];
     line.setSettlingDampingRate(dampingRate);
     if (!m_failed[i]) line.setEndKinematics(LineEnd::B, fairleadWorld(i, pose), Eigen::Vector3d::Zero());
+    // the settling damping lowers the stable step a little
     const double h = std::min(m_lineTimeStep, line.stableTimeStep());
+    const int steps = static_cast<int>(std::ceil(duration / h));
     for (int k = 0; k < steps; ++k) line.step(h);
     line.setSettlingDampingRate(0.0);
     line.computeForces();
