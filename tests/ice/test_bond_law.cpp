@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "ice/bond_failure.h"
@@ -182,6 +183,7 @@ TEST(BondFailure, PureTensionBreaksAtSigmaC) {
   const long steps = p.runUntilBreak({strainRate, 0, 0}, Eigen::Vector3d::Zero(), 1.0, 5000);
   ASSERT_GT(steps, 0);
   const BondBreakEvent& e = p.bonds->events().front();
+  std::printf("tension: broke at step %ld, sigma %.6e Pa (sigma_c %.6e)\n", steps, e.sigma, sigmaC);
   EXPECT_EQ(e.mode, BondFailureMode::Tension);
   EXPECT_NEAR(e.sigma, sigmaC, 0.01 * sigmaC);
   EXPECT_GE(e.sigma, sigmaC);
@@ -203,6 +205,7 @@ TEST(BondFailure, PureShearBreaksAtTauC) {
   const long steps = p.runUntilBreak({0, rate, 0}, Eigen::Vector3d::Zero(), 1.0, 5000);
   ASSERT_GT(steps, 0);
   const BondBreakEvent& e = p.bonds->events().front();
+  std::printf("shear: broke at step %ld, tau %.6e Pa (tau_c %.6e)\n", steps, e.tau, tauC);
   EXPECT_EQ(e.mode, BondFailureMode::Shear);
   EXPECT_NEAR(e.tau, tauC, 0.01 * tauC);
   const double slide = p.system.store().position[1].y();
@@ -219,6 +222,7 @@ TEST(BondFailure, PureBendingBreaksWhenMRoverIEqualsSigmaC) {
   const long steps = p.runUntilBreak(Eigen::Vector3d::Zero(), {0, rate, 0}, 1.0, 5000);
   ASSERT_GT(steps, 0);
   const BondBreakEvent& e = p.bonds->events().front();
+  std::printf("bending: broke at step %ld, sigma %.6e Pa (sigma_c %.6e), tau %.3e Pa\n", steps, e.sigma, sigmaC, e.tau);
   EXPECT_EQ(e.mode, BondFailureMode::Tension);
   EXPECT_NEAR(e.sigma, sigmaC, 0.01 * sigmaC);
   const double theta = rate * double(steps);

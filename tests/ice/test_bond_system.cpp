@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #ifdef ICEBOND_HAVE_OPENMP
@@ -112,6 +113,8 @@ TEST(BondSystem, RigidMotionKeepsEveryBondAndZeroForce) {
     worstF = std::max(worstF, maxNorm(st.force));
     worstT = std::max(worstT, maxNorm(st.torque));
   }
+  std::printf("rigid motion: %zu bonds, max |F| %.3e N, max |T| %.3e N m (break force %.3e N)\n", info.bondCount,
+              worstF, worstT, breakForce);
   EXPECT_EQ(bonds->intactCount(), info.bondCount);
   EXPECT_EQ(bonds->brokenCount(), 0u);
   // round-off of |x| ~ 5 m times kn A ~ 2.5e9 N/m is ~1e-5 N; the bar is 1e-9 of the break force
