@@ -49,9 +49,11 @@ void Progress::update(double time, const std::string& extra) {
   const double elapsed = std::chrono::duration<double>(now - m_start).count();
   const double fraction = m_endTime > 0 ? time / m_endTime : 1.0;
   const double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
-  *m_out << "[" << m_label << "] t = " << std::fixed << std::setprecision(3) << time << " / " << m_endTime << " s ("
-         << std::setprecision(1) << 100.0 * fraction << " %), elapsed " << elapsed << " s, eta " << eta << " s"
-         << (extra.empty() ? "" : ", " + extra) << std::defaultfloat << "\n";
+  std::ostringstream line;  // own stream: the caller's formatting stays untouched
+  line << "[" << m_label << "] t = " << std::fixed << std::setprecision(3) << time << " / " << m_endTime << " s ("
+       << std::setprecision(1) << 100.0 * fraction << " %), elapsed " << elapsed << " s, eta " << eta << " s"
+       << (extra.empty() ? "" : ", " + extra) << "\n";
+  *m_out << line.str();
   m_out->flush();
 }
 

@@ -4,5 +4,5 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/build.sh" -DICEBOND_BUILD_TESTS=OFF -DICEBOND_BUILD_BENCH=OFF
 out="${OUT:-$root/out/demo}"
-"${BUILD_DIR:-$root/build}/icebond" run "${SCENE:-impact}" --out "$out" "$@"
+"${BUILD_DIR:-$root/build}/icebond" run "${SCENE:-spar-ice}" --out "$out" "$@"
 echo "[demo] outputs in $out"

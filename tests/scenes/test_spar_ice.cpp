@@ -1,0 +1,64 @@
+// The coupled scene end to end (small sheet, short run): outputs exist and agree with each other,
+// and the ice first touches the hull when kinematics says it must: the sheet starts with its nearest
+// particle `ice-gap` from the 40-degree cone and drifts at v, so the clearance closes at v sin(40 deg).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(item);
+  return out;
+}
+}  // namespace
+
+TEST(SparIce, FirstContactTimeAndConsistentOutputs) {
+  const fs::path out = fs::temp_directory_path() / ("icebond_spar_ice_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const double gap = 0.01, speed = 0.5;
+  const std::string cmd = std::string(ICEBOND_CLI_PATH) + " run spar-ice --out " + out.string() +
+                          " --set ice-width=8 --set ice-length=3 --set duration=0.12 --set output-interval=0.0005"
+                          " --set mooring=spring --set ice-gap=" + std::to_string(gap) +
+                          " --set ice-speed=" + std::to_string(speed) + " -q > " + (out.string() + ".log") + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out.string() << ".log";
+  std::ifstream csv(out / "timeseries.csv");
+  std::string line;
+  std::getline(csv, line);
+  const auto header = split(line);
+  std::map<std::string, std::size_t> col;
+  for (std::size_t k = 0; k < header.size(); ++k) col[header[k]] = k;
+  for (const char* c : {"time_s", "ice_Fx_N", "ice_Fz_N", "ice_My_Nm", "surge_m", "pitch_deg", "broken_bonds",
+                        "hull_contacts"})
+    ASSERT_TRUE(col.count(c)) << c;
+  double firstContact = -1, lastBroken = 0;
+  while (std::getline(csv, line)) {
+    const auto v = split(line);
+    if (firstContact < 0 && std::stod(v[col["hull_contacts"]]) > 0) firstContact = std::stod(v[col["time_s"]]);
+    lastBroken = std::stod(v[col["broken_bonds"]]);
+  }
+  const double expected = gap / (speed * std::sin(40.0 * M_PI / 180.0));
+  ASSERT_GT(firstContact, 0) << "the ice never reached the hull";
+  EXPECT_NEAR(firstContact, expected, 0.05 * expected + 0.0005) << "first contact vs clearance / (v sin 40)";
+  // every broken bond is in broken_bonds.csv
+  std::ifstream broken(out / "broken_bonds.csv");
+  int rows = -1;
+  while (std::getline(broken, line)) ++rows;
+  EXPECT_EQ(rows, int(lastBroken));
+  EXPECT_TRUE(fs::exists(out / "summary.ini"));
+  EXPECT_TRUE(fs::exists(out / "scene.ini"));
+  fs::remove_all(out);
+  fs::remove(out.string() + ".log");
+}
