@@ -11,6 +11,7 @@ namespace icebond::ice {
 enum ParticleFlags : std::uint8_t {
   kParticleFixed = 1u << 0,          // not integrated (held in place; forces still computed)
   kParticleNoRotation = 1u << 1,     // translation only (angular velocity kept at zero)
+  kParticlePrescribed = 1u << 2,     // moves with its stored velocity, whatever the forces (a driven ice edge)
 };
 
 struct ParticleStore {

@@ -202,6 +202,11 @@ void ParticleSystem::integrate(double dt) {
   for (long i = 0; i < n; ++i) {
     const std::uint8_t fl = m_store.flags[i];
     if (fl & kParticleFixed) continue;
+    if (fl & kParticlePrescribed) {
+      x[i] += dt * v[i];
+      if (box.any()) box.wrap(x[i]);
+      continue;
+    }
     v[i] += dt * m_store.inverseMass[i] * m_store.force[i];
     x[i] += dt * v[i];
     if (box.any()) box.wrap(x[i]);
