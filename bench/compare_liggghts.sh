@@ -17,7 +17,8 @@ for t in 1 2; do
   (cd "$work" && if [ "$t" = 1 ]; then liggghts -in in.granular_bed -var steps "$steps" -log log.$t; \
      else mpirun --allow-run-as-root --oversubscribe -np "$t" liggghts -in in.granular_bed -var steps "$steps" -log log.$t; fi) >/dev/null
   loop=$(grep "Loop time" "$work/log.$t" | tail -1)
-  secs=$(echo "$loop" | awk '{print $4}'); atoms=$(echo "$loop" | awk '{print $(NF-1)}')
+  secs=$(echo "$loop" | sed -n 's/.*Loop time of \([0-9.eE+-]*\) on .*/\1/p')
+  atoms=$(echo "$loop" | sed -n 's/.* with \([0-9]*\) atoms.*/\1/p')
   lig=$(/usr/bin/python3 -c "print(f'{$atoms*$steps/$secs:.4g}')")
   echo "threads/procs=$t  IceBond ${ice#particle_steps_per_s=}  LIGGGHTS $lig  (particle-steps/s)"
 done

@@ -215,12 +215,14 @@ void ParticleSystem::integrate(double dt) {
       continue;
     }
     w[i] += dt * m_store.inverseInertia[i] * m_store.torque[i];
-    // orientation: q <- exp(dt w / 2) q (exact rotation by angle |w| dt about w)
-    const double angle = w[i].norm() * dt;
-    if (angle > 0.0) {
-      const Eigen::Quaterniond dq(Eigen::AngleAxisd(angle, w[i] / w[i].norm()));
-      q[i] = (dq * q[i]).normalized();
-    }
+    // orientation: q <- normalize(q + dt/2 (0, w) q), first order in |w| dt (1e-4 rad per step
+    // here), no trigonometry in the hot loop
+    const Eigen::Vector3d h = 0.5 * dt * w[i];
+    const Eigen::Quaterniond& a = q[i];
+    const Eigen::Quaterniond next(a.w() - h.dot(a.vec()), a.x() + h.x() * a.w() + h.y() * a.z() - h.z() * a.y(),
+                                  a.y() + h.y() * a.w() + h.z() * a.x() - h.x() * a.z(),
+                                  a.z() + h.z() * a.w() + h.x() * a.y() - h.y() * a.x());
+    q[i] = next.normalized();
   }
 }
 
