@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "tests/test_support.h"
 #include "ice/bond_failure.h"
 #include "ice/bond_system.h"
 #include "ice/parallel_bond.h"
@@ -22,13 +23,7 @@ using namespace icebond::ice;
 namespace {
 // These systems have at most a few hundred particles: one thread inside each test (a parallel region
 // costs more than the work, and far more on a shared, oversubscribed machine). Restored afterwards.
-struct OneThread {
-#ifdef ICEBOND_HAVE_OPENMP
-  int previous = omp_get_max_threads();
-  OneThread() { omp_set_num_threads(1); }
-  ~OneThread() { omp_set_num_threads(previous); }
-#endif
-};
+using icebond::testing::OneThread;
 }  // namespace
 
 namespace {

@@ -12,6 +12,7 @@
 #include <omp.h>
 #endif
 
+#include "tests/test_support.h"
 #include "ice/bond_system.h"
 #include "ice/hertz_mindlin.h"
 #include "ice/ice_sheet.h"
@@ -26,13 +27,7 @@ using namespace icebond::ice;
 namespace {
 // These systems have at most a few hundred particles: one thread inside each test (a parallel region
 // costs more than the work, and far more on a shared, oversubscribed machine). Restored afterwards.
-struct OneThread {
-#ifdef ICEBOND_HAVE_OPENMP
-  int previous = omp_get_max_threads();
-  OneThread() { omp_set_num_threads(1); }
-  ~OneThread() { omp_set_num_threads(previous); }
-#endif
-};
+using icebond::testing::OneThread;
 }  // namespace
 
 namespace {

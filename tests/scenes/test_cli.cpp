@@ -1,6 +1,8 @@
 // The icebond CLI: versions, outputs of a run, and clear errors with a non-zero exit on bad input.
 #include <gtest/gtest.h>
 
+#include "tests/test_support.h"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -11,19 +13,8 @@
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string output;
-};
-Result cli(const std::string& args) {
-  const std::string cmd = std::string(ICEBOND_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using icebond::testing::CliResult;
+CliResult cli(const std::string& args) { return icebond::testing::runCli(args); }
 fs::path tempDir(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("icebond_cli_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
@@ -32,7 +23,7 @@ fs::path tempDir(const std::string& name) {
 }  // namespace
 
 TEST(Cli, VersionNamesBulletAndDoublePrecision) {
-  const Result r = cli("--version");
+  const CliResult r = cli("--version");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("IceBond"), std::string::npos);
   EXPECT_NE(r.output.find("double precision"), std::string::npos) << r.output;
@@ -42,14 +33,14 @@ TEST(Cli, HelpOnEverySubcommand) {
   EXPECT_EQ(cli("--help").code, 0);
   EXPECT_EQ(cli("run --help").code, 0);
   EXPECT_EQ(cli("bench --help").code, 0);
-  const Result r = cli("run impact --help");
+  const CliResult r = cli("run impact --help");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("restitution"), std::string::npos);
 }
 
 TEST(Cli, RunWritesTimeSeriesSceneIniAndVtk) {
   const fs::path out = tempDir("run");
-  const Result r = cli("run granular-bed --out " + out.string() +
+  const CliResult r = cli("run granular-bed --out " + out.string() +
                        " --set particles=300 --set duration=0.01 --set output-interval=0.005 --vtk-every 1 -q");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "timeseries.csv"));
@@ -90,7 +81,7 @@ TEST(Cli, BadInputGivesClearErrorAndNonZeroExit) {
       {"frobnicate", "unknown command"},
   };
   for (const auto& c : cases) {
-    const Result r = cli(c.args);
+    const CliResult r = cli(c.args);
     EXPECT_NE(r.code, 0) << c.args;
     EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << "\n" << r.output;
   }
@@ -104,7 +95,7 @@ TEST(Cli, MalformedConfigNamesTheLine) {
     std::ofstream f(dir / "bad.ini");
     f << "# comment\nradius = 0.3\nthis line has no equals sign\n";
   }
-  const Result r = cli("run impact --out " + (dir / "o").string() + " --config " + (dir / "bad.ini").string());
+  const CliResult r = cli("run impact --out " + (dir / "o").string() + " --config " + (dir / "bad.ini").string());
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("bad.ini:3"), std::string::npos) << r.output;
   fs::remove_all(dir);
@@ -113,7 +104,7 @@ TEST(Cli, MalformedConfigNamesTheLine) {
 TEST(Cli, NonFiniteRunStopsWithDiagnosticAndKeepsOutputs) {
   // dt = 5e-3 s is 20 x the Rayleigh step: the Hertz contacts blow up
   const fs::path out = tempDir("nan");
-  const Result r = cli("run granular-bed --out " + out.string() +
+  const CliResult r = cli("run granular-bed --out " + out.string() +
                        " --set particles=300 --set dt=5e-3 --set duration=20 --set output-interval=0.05 -q");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("simulation became"), std::string::npos) << r.output;
@@ -127,7 +118,7 @@ TEST(Cli, NonFiniteRunStopsWithDiagnosticAndKeepsOutputs) {
 }
 
 TEST(Cli, BenchPrintsParticleStepsPerSecondLast) {
-  const Result r = cli("bench granular-bed --particles 1200 --steps 20 --threads 1");
+  const CliResult r = cli("bench granular-bed --particles 1200 --steps 20 --threads 1");
   ASSERT_EQ(r.code, 0) << r.output;
   std::string last = r.output.substr(0, r.output.find_last_not_of("\n") + 1);
   last = last.substr(last.find_last_of('\n') + 1);

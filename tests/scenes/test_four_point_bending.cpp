@@ -5,6 +5,8 @@
 // (4 rows x 3 layers, b x h = 2.73 x 2.0 m), L = 12 m = 6 h, Li = 4 m, sigma_c = 0.32 MPa.
 #include <gtest/gtest.h>
 
+#include "tests/test_support.h"
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -46,19 +48,8 @@ FourPointBendingSetup shortBeam() {
   return s;
 }
 
-struct Cli {
-  int code;
-  std::string output;
-};
-Cli cli(const std::string& args) {
-  const std::string cmd = std::string(ICEBOND_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using icebond::testing::CliResult;
+CliResult cli(const std::string& args) { return icebond::testing::runCli(args); }
 
 std::map<std::string, std::string> readIni(const fs::path& file) {
   std::map<std::string, std::string> m;
@@ -111,7 +102,7 @@ TEST(FourPointBending, PeakStressDoesNotDependOnPinSpeedOrBondDamping) {
 TEST(FourPointBending, CliWritesSummaryTimeSeriesAndBrokenBonds) {
   const fs::path out = fs::temp_directory_path() / ("icebond_fpb_" + std::to_string(::getpid()));
   fs::remove_all(out);
-  const Cli r = cli("run four-point-bending --set bond-strength=0.32e6 --set support-span=12 --set loading-span=4 "
+  const CliResult r = cli("run four-point-bending --set bond-strength=0.32e6 --set support-span=12 --set loading-span=4 "
                     "--set pin-speed=0.04 --threads 1 -q --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
   const auto ini = readIni(out / "summary.ini");
@@ -144,10 +135,10 @@ TEST(FourPointBending, CliWritesSummaryTimeSeriesAndBrokenBonds) {
 }
 
 TEST(FourPointBending, BadInputNamesTheParameterAndRange) {
-  const Cli r = cli("run four-point-bending --set bond-strength=-5 --out /tmp/icebond_fpb_bad -q");
+  const CliResult r = cli("run four-point-bending --set bond-strength=-5 --out /tmp/icebond_fpb_bad -q");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("bond-strength"), std::string::npos) << r.output;
-  const Cli c = cli("calibrate --flexural-strength 0.75e6 --layers 1");
+  const CliResult c = cli("calibrate --flexural-strength 0.75e6 --layers 1");
   EXPECT_EQ(c.code, 2);
   EXPECT_NE(c.output.find("layers"), std::string::npos) << c.output;
   FourPointBendingSetup s = shortBeam();

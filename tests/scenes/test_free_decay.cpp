@@ -3,6 +3,8 @@
 // form computed here from the DESIGN.md geometry (0.5 %), the CLI outputs, and bad input.
 #include <gtest/gtest.h>
 
+#include "tests/test_support.h"
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -21,19 +23,8 @@ using namespace icebond::scenes;
 
 namespace {
 
-struct CliResult {
-  int code;
-  std::string output;
-};
-CliResult cli(const std::string& args) {
-  const std::string cmd = std::string(ICEBOND_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using icebond::testing::CliResult;
+CliResult cli(const std::string& args) { return icebond::testing::runCli(args); }
 
 fs::path tempDir(const std::string& name) {
   const fs::path p =

@@ -1,0 +1,41 @@
+#pragma once
+// Helpers shared by the test programs.
+#include <array>
+#include <cstdio>
+#include <string>
+#include <sys/wait.h>
+
+#ifdef ICEBOND_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+namespace icebond::testing {
+
+// Small systems run on one thread inside a test (a parallel region costs more than the work, far
+// more on a shared machine); the previous thread count is restored at scope exit.
+struct OneThread {
+#ifdef ICEBOND_HAVE_OPENMP
+  int previous = omp_get_max_threads();
+  OneThread() { omp_set_num_threads(1); }
+  ~OneThread() { omp_set_num_threads(previous); }
+#endif
+};
+
+#ifdef ICEBOND_CLI_PATH
+// Runs the icebond CLI with `args`; returns its exit code and its stdout + stderr.
+struct CliResult {
+  int code;
+  std::string output;
+};
+inline CliResult runCli(const std::string& args) {
+  const std::string cmd = std::string(ICEBOND_CLI_PATH) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int status = pipe ? pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+#endif
+
+}  // namespace icebond::testing
