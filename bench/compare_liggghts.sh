@@ -5,6 +5,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 n="${1:-30000}"; steps="${2:-2000}"
+export BUILD_DIR="${BUILD_DIR:-$root/build-bench}"
 "$root/scripts/build.sh" -DICEBOND_BUILD_TESTS=OFF >/dev/null
 dpkg-query -W -f='${Status}' liggghts 2>/dev/null | grep -q "install ok installed" || \
   { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq liggghts; }
@@ -13,7 +14,7 @@ cp "$root/bench/liggghts/in.granular_bed" "$work/"
 /usr/bin/python3 "$root/bench/liggghts/make_granular_bed_data.py" "$n" "$work/granular_bed.data"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 for t in 1 2; do
-  ice=$("${BUILD_DIR:-$root/build}/icebond" bench granular-bed --particles "$n" --steps "$steps" --threads "$t" | tail -1)
+  ice=$("$BUILD_DIR/icebond" bench granular-bed --particles "$n" --steps "$steps" --threads "$t" | tail -1)
   (cd "$work" && if [ "$t" = 1 ]; then liggghts -in in.granular_bed -var steps "$steps" -log log.$t; \
      else mpirun --allow-run-as-root --oversubscribe -np "$t" liggghts -in in.granular_bed -var steps "$steps" -log log.$t; fi) >/dev/null
   loop=$(grep "Loop time" "$work/log.$t" | tail -1)

@@ -171,7 +171,7 @@ void declareFreeDecay(Parameters& p) {
   p.real("spring-stiffness", 0.0, "N/m",
          "stand-in mooring horizontal stiffness at the fairlead (0: designed for surge-period)", 0.0, 1e10);
   p.real("yaw-stiffness", 0.0, "N m/rad", "stand-in mooring yaw stiffness (0: designed, k R^2)", 0.0, 1e14);
-  p.text("mooring", "spring",
+  p.text("mooring", "catenary",
          "stand-in spring + vertical pull (spring), or the 14-line system as quasi-static catenaries "
          "(catenary) or "
          "lumped-mass lines (lumped-mass), designed together with the hull",

@@ -90,9 +90,12 @@ TEST(FreeDecayScene, HeaveAndPitchPeriodsMatchThePaper) {
     const char* dof;
     double paper;
   };
+  // with the linear stand-in of the hull design (closed form known) and with the 14-line catenary
+  // mooring (the scene's default)
+  for (const std::string mooring : {"spring", "catenary"})
   for (const Case c : {Case{"heave", 24.7}, Case{"pitch", 39.0}}) {
     const fs::path out = tempDir(c.dof);
-    const CliResult r = cli(std::string("run free-decay --set dof=") + c.dof +
+    const CliResult r = cli(std::string("run free-decay --set dof=") + c.dof + " --set mooring=" + mooring +
                             " --set offset=2 --set duration=" + std::to_string(5 * c.paper) + " --out " +
                             out.string() + " -q");
     ASSERT_EQ(r.code, 0) << r.output;
@@ -100,9 +103,9 @@ TEST(FreeDecayScene, HeaveAndPitchPeriodsMatchThePaper) {
     ASSERT_TRUE(kv.count("period_s")) << r.output;
     ASSERT_TRUE(kv.count("damping_ratio"));
     const double period = std::stod(kv["period_s"]);
-    RecordProperty(std::string(c.dof) + "_period_s", kv["period_s"]);
-    EXPECT_NEAR(period, c.paper, 0.03 * c.paper) << c.dof;
-    if (std::string(c.dof) == "heave") {
+    RecordProperty(std::string(c.dof) + "_" + mooring + "_period_s", kv["period_s"]);
+    EXPECT_NEAR(period, c.paper, 0.03 * c.paper) << c.dof << " with " << mooring;
+    if (std::string(c.dof) == "heave" && mooring == "spring") {
       EXPECT_NEAR(period, closedFormHeavePeriod(), 0.005 * period);
     }
     EXPECT_NE(r.output.find("paper (Table 2)"), std::string::npos) << r.output;
