@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plots of an `icebond run four-point-bending` result folder (Debian: python3-numpy, python3-matplotlib).
 
     tools/plot_bending.py DIR [DIR ...] [--out FILE.png] [--target-strength PA ...]
