@@ -1,5 +1,11 @@
 #include "scenes/arctic_spar.h"
 
+#include "hydro/simple_loads.h"
+
+#include "hydro/morison_drag.h"
+
+#include "hydro/hydrostatics.h"
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
@@ -208,6 +214,52 @@ std::string ArcticSparDesign::report() const {
     << in.targetPitchPeriod << "; uncoupled about the reference " << pitchPeriodUncoupled << "), surge "
     << surgePeriod << " s (target " << in.targetSurgePeriod << "), yaw " << yawPeriod << " s\n";
   return s.str();
+}
+
+btx::HullBodyDef arcticSparHullDef(const ArcticSparDesign& d, const ice::Material* iceMaterial) {
+  btx::HullBodyDef def;
+  def.profile = d.profile;
+  def.mass = d.massProperties;
+  def.addedMassInfinite = d.addedMass;
+  def.iceMaterial = iceMaterial;
+  return def;
+}
+
+void addArcticSparLoads(btx::HullBody& hull, const ArcticSparDesign& d, const CoupledArcticSparDesign* coupled,
+                        const SparLoadOptions& o) {
+  const hydro::WaterProperties& water = d.inputs.water;
+  if (o.nonlinearHydrostatics) {
+    hull.addLoad(std::make_unique<hydro::NonlinearBuoyancy>(d.profile, water));
+  } else {
+    hydro::Vector6d f0 = hydro::Vector6d::Zero();
+    f0(2) = water.density * water.gravity * d.displacedVolume;
+    hull.addLoad(std::make_unique<hydro::LinearHydrostatics>(
+        o.hydrostaticStiffness ? *o.hydrostaticStiffness : d.hydrostaticStiffness, f0));
+  }
+  hydro::MorisonOptions mo;
+  mo.waterDensity = water.density;
+  mo.dragCoefficient = o.dragCoefficient;
+  mo.keelDragCoefficient = o.keelDragCoefficient;
+  hull.addLoad(std::make_unique<hydro::MorisonDrag>(d.profile, mo));
+  if (o.mooring != SparMooring::Spring) {
+    if (!coupled) throw std::logic_error("addArcticSparLoads: the 14-line mooring needs the coupled design");
+    // the 14-line system, lines on their equilibrium for the start pose
+    requireRange("mooring-settle", o.mooringSettle, 0.0, true, 1e4, true);
+    const auto model = o.mooring == SparMooring::Catenary ? mooring::MooringModel::QuasiStaticCatenary
+                                                         : mooring::MooringModel::LumpedMass;
+    hull.addLoad(mooring::makeArcticSparMooring(coupled->mooring, model, hull.state().pose, o.mooringSettle));
+    return;
+  }
+  // mooring stand-in: vertical pull and horizontal spring at the fairlead level, yaw spring
+  const Eigen::Vector3d fairlead(0, 0, d.inputs.fairleadZ);
+  hull.addLoad(std::make_unique<hydro::ConstantForce>(Eigen::Vector3d(0, 0, -d.inputs.mooringVerticalLoad),
+                                                      fairlead, "mooring-vertical-load"));
+  hydro::LinearSpringOptions so;
+  const double k = o.springStiffness > 0 ? o.springStiffness : d.springStiffness;
+  so.stiffness = {k, k, 0};
+  so.pointInHull = fairlead;
+  so.yawStiffness = o.yawStiffness > 0 ? o.yawStiffness : d.yawStiffness;
+  hull.addLoad(std::make_unique<hydro::LinearSpring>(so));
 }
 
 }  // namespace icebond::scenes

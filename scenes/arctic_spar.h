@@ -17,6 +17,7 @@
 //  7. yaw radius of gyration chosen (see yawRadiusOfGyration) and a yaw spring k R_f^2 as a placeholder.
 #include <string>
 
+#include "bullet_ext/hull_body.h"
 #include "hydro/added_mass.h"
 #include "hydro/hull_dynamics.h"
 #include "hydro/hull_profile.h"
@@ -102,5 +103,27 @@ struct SurgePitchPeriods {
   double surge = 0.0, pitch = 0.0;
 };
 SurgePitchPeriods surgePitchPeriods(const ArcticSparDesign& design, double kg, double springStiffness);
+
+// How the spar's loads are modelled when it is put in a world (free-decay, spar-ice).
+enum class SparMooring { Spring, Catenary, LumpedMass };
+struct SparLoadOptions {
+  bool nonlinearHydrostatics = false;     // exact submerged volume instead of the linear matrix
+  const hydro::Matrix6d* hydrostaticStiffness = nullptr;  // linear C (null: the design's strip estimate)
+  double dragCoefficient = 1.0;           // Morison Cd of the hull strips [-]
+  double keelDragCoefficient = 0.0;       // axial Cd of the keel disc [-]
+  SparMooring mooring = SparMooring::Catenary;
+  double mooringSettle = 60.0;            // lumped-mass lines relax this long at the start pose [s]
+  double springStiffness = 0.0;           // stand-in horizontal stiffness [N/m]; 0: from the design
+  double yawStiffness = 0.0;              // stand-in yaw stiffness [N m/rad]; 0: from the design
+};
+
+// The hull body definition of a design: profile, rigid-body mass, A_inf (strip theory).
+btx::HullBodyDef arcticSparHullDef(const ArcticSparDesign& design, const ice::Material* iceMaterial);
+
+// Adds hydrostatics, Morison drag and the mooring (the 14-line system of `coupled`, or the linear
+// stand-in: constant vertical pull and a spring at the fairlead level) to the spar's hull body.
+// `coupled` is required unless options.mooring is Spring.
+void addArcticSparLoads(btx::HullBody& hull, const ArcticSparDesign& design,
+                        const CoupledArcticSparDesign* coupled, const SparLoadOptions& options);
 
 }  // namespace icebond::scenes

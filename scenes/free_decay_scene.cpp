@@ -41,7 +41,7 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
   requireRange("duration", s.duration, 0.0, true, 1e6, true);
   FreeDecayResult r;
   std::optional<CoupledArcticSparDesign> coupled;
-  if (s.mooring == FreeDecayMooring::Spring) {
+  if (s.mooring == SparMooring::Spring) {
     r.design = designArcticSpar(s.spar);
   } else {
     coupled = designArcticSparWithMooring(s.spar);
@@ -61,11 +61,7 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
   wc.particles.gravity = Eigen::Vector3d(0, 0, -water.gravity);
   btx::IceWorld world(wc);
   const ice::Material steel = ice::defaultSteel();
-  btx::HullBodyDef def;
-  def.profile = d.profile;
-  def.mass = d.massProperties;
-  def.addedMassInfinite = d.addedMass;
-  def.iceMaterial = &steel;
+  btx::HullBodyDef def = arcticSparHullDef(d, &steel);
   if (s.singleDof) def.locks = hydro::DofLocks::freeOnly({s.dof});
   def.initialPosition(s.dof) = s.dof < 3 ? s.offset : s.offset * M_PI / 180.0;
 
@@ -88,39 +84,19 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
     }
   }
   btx::HullBody& hull = btx::HullBody::create(world, def);
-  if (s.nonlinearHydrostatics) {
-    hull.addLoad(std::make_unique<hydro::NonlinearBuoyancy>(d.profile, water));
-  } else {
-    hydro::Vector6d f0 = hydro::Vector6d::Zero();
-    f0(2) = water.density * water.gravity * d.displacedVolume;
-    hull.addLoad(std::make_unique<hydro::LinearHydrostatics>(stiffness, f0));
-  }
+  SparLoadOptions lo;
+  lo.nonlinearHydrostatics = s.nonlinearHydrostatics;
+  lo.hydrostaticStiffness = &stiffness;
+  lo.dragCoefficient = s.dragCoefficient;
+  lo.keelDragCoefficient = s.keelDragCoefficient;
+  lo.mooring = s.mooring;
+  lo.mooringSettle = s.mooringSettle;
+  lo.springStiffness = s.springStiffness;
+  lo.yawStiffness = s.yawStiffness;
+  addArcticSparLoads(hull, d, coupled ? &*coupled : nullptr, lo);
   if (wamit) {
     hull.addLoad(std::make_unique<hydro::RadiationMemory>(hydro::RetardationFunction::fromDamping(
         wamit->frequencies, wamit->damping, s.radiationSampleInterval, s.radiationMemory)));
-  }
-  hydro::MorisonOptions mo;
-  mo.waterDensity = water.density;
-  mo.dragCoefficient = s.dragCoefficient;
-  mo.keelDragCoefficient = s.keelDragCoefficient;
-  hull.addLoad(std::make_unique<hydro::MorisonDrag>(d.profile, mo));
-  if (coupled) {
-    // the 14-line system, lines on their equilibrium for the offset pose
-    requireRange("mooring-settle", s.mooringSettle, 0.0, true, 1e4, true);
-    const auto model = s.mooring == FreeDecayMooring::Catenary ? mooring::MooringModel::QuasiStaticCatenary
-                                                               : mooring::MooringModel::LumpedMass;
-    hull.addLoad(mooring::makeArcticSparMooring(coupled->mooring, model, hull.state().pose, s.mooringSettle));
-  } else {
-    // mooring stand-in: vertical pull and horizontal spring at the fairlead level, yaw spring
-    const Eigen::Vector3d fairlead(0, 0, s.spar.fairleadZ);
-    hull.addLoad(std::make_unique<hydro::ConstantForce>(Eigen::Vector3d(0, 0, -s.spar.mooringVerticalLoad),
-                                                        fairlead, "mooring-vertical-load"));
-    hydro::LinearSpringOptions so;
-    const double k = s.springStiffness > 0 ? s.springStiffness : d.springStiffness;
-    so.stiffness = {k, k, 0};
-    so.pointInHull = fairlead;
-    so.yawStiffness = s.yawStiffness > 0 ? s.yawStiffness : d.yawStiffness;
-    hull.addLoad(std::make_unique<hydro::LinearSpring>(so));
   }
 
   std::vector<std::string> cols = {"time_s",   "surge_m",   "sway_m", "heave_m",
@@ -220,9 +196,9 @@ int runFreeDecayScene(const RunContext& ctx) {
   s.yawStiffness = p.getReal("yaw-stiffness");
   s.wamitRoot = p.getText("wamit");
   const std::string moor = p.getText("mooring");
-  s.mooring = moor == "catenary"      ? FreeDecayMooring::Catenary
-              : moor == "lumped-mass" ? FreeDecayMooring::LumpedMass
-                                      : FreeDecayMooring::Spring;
+  s.mooring = moor == "catenary"      ? SparMooring::Catenary
+              : moor == "lumped-mass" ? SparMooring::LumpedMass
+                                      : SparMooring::Spring;
   s.mooringSettle = p.getReal("mooring-settle");
   s.wamitLength = p.getReal("wamit-ulen");
   s.radiationSampleInterval = p.getReal("radiation-sample-interval");

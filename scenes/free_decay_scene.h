@@ -16,7 +16,7 @@
 
 namespace icebond::scenes {
 
-enum class FreeDecayMooring { Spring, Catenary, LumpedMass };
+using FreeDecayMooring = SparMooring;
 
 struct FreeDecaySetup {
   ArcticSparInputs spar;
@@ -35,7 +35,7 @@ struct FreeDecaySetup {
   double wamitLength = 1.0;            // WAMIT ULEN [m]
   double radiationSampleInterval = 0.05;  // [s]
   double radiationMemory = 60.0;          // [s]
-  FreeDecayMooring mooring = FreeDecayMooring::Spring;
+  SparMooring mooring = SparMooring::Spring;
   double mooringSettle = 60.0;  // lumped-mass lines relaxed at the offset pose first [s]
 };
 

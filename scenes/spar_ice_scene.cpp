@@ -13,12 +13,8 @@
 
 #include "bullet_ext/hull_body.h"
 #include "bullet_ext/shape_contact.h"
-#include "hydro/hydrostatics.h"
-#include "hydro/morison_drag.h"
-#include "hydro/simple_loads.h"
 #include "ice/bond_system.h"
 #include "ice/ice_sheet.h"
-#include "mooring/arctic_spar_mooring.h"
 #include "scenes/arctic_spar.h"
 #include "scenes/bond_output.h"
 #include "scenes/output.h"
@@ -81,32 +77,12 @@ int runSparIce(const RunContext& ctx) {
   ps.setMaterial(0, iceMaterial);
 
   // hull: 6x6 mass with A_inf, linear hydrostatics, Morison drag, mooring
-  btx::HullBodyDef def;
-  def.profile = design.profile;
-  def.mass = design.massProperties;
-  def.addedMassInfinite = design.addedMass;
-  def.iceMaterial = &hullMaterial;
-  btx::HullBody& hull = btx::HullBody::create(world, def);
-  hydro::Vector6d f0 = hydro::Vector6d::Zero();
-  f0(2) = water.density * water.gravity * design.displacedVolume;
-  hull.addLoad(std::make_unique<hydro::LinearHydrostatics>(design.hydrostaticStiffness, f0));
-  hydro::MorisonOptions mo;
-  mo.waterDensity = water.density;
-  hull.addLoad(std::make_unique<hydro::MorisonDrag>(design.profile, mo));
-  if (coupled) {
-    const auto model = mooringKind == "catenary" ? mooring::MooringModel::QuasiStaticCatenary
-                                                 : mooring::MooringModel::LumpedMass;
-    hull.addLoad(mooring::makeArcticSparMooring(coupled->mooring, model, hull.state().pose, 60.0));
-  } else {
-    const Eigen::Vector3d fairlead(0, 0, sparInputs.fairleadZ);
-    hull.addLoad(std::make_unique<hydro::ConstantForce>(Eigen::Vector3d(0, 0, -sparInputs.mooringVerticalLoad),
-                                                        fairlead, "mooring-vertical-load"));
-    hydro::LinearSpringOptions so;
-    so.stiffness = {design.springStiffness, design.springStiffness, 0};
-    so.pointInHull = fairlead;
-    so.yawStiffness = design.yawStiffness;
-    hull.addLoad(std::make_unique<hydro::LinearSpring>(so));
-  }
+  btx::HullBody& hull = btx::HullBody::create(world, arcticSparHullDef(design, &hullMaterial));
+  SparLoadOptions loads;
+  loads.mooring = mooringKind == "catenary"      ? SparMooring::Catenary
+                  : mooringKind == "lumped-mass" ? SparMooring::LumpedMass
+                                                 : SparMooring::Spring;
+  addArcticSparLoads(hull, design, coupled ? &*coupled : nullptr, loads);
 
   // the level-ice sheet, floating, upstream of the hull with its edge `ice-gap` from the waterline
   auto bonds = std::make_shared<ice::BondSystem>();
