@@ -14,15 +14,8 @@
 
 using namespace icebond::ice;
 
-#ifdef ICEBOND_HAVE_OPENMP
-#include <omp.h>
-#endif
-
-namespace {
-// These systems have at most a few hundred particles: one thread inside each test (a parallel region
-// costs more than the work, and far more on a shared, oversubscribed machine). Restored afterwards.
+// These systems have at most a few hundred particles: one thread inside each test.
 using icebond::testing::OneThread;
-}  // namespace
 
 namespace {
 
