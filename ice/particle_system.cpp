@@ -52,6 +52,7 @@ std::size_t ParticleSystem::addParticle(const Eigen::Vector3d& centre, double ra
 }
 
 double ParticleSystem::maxRadius() const {
+  if (m_prepared) return m_maxRadius;  // body contacts ask every step: no O(N) scan there
   double r = 0.0;
   for (double x : m_store.radius) r = std::max(r, x);
   return r;
@@ -76,6 +77,8 @@ void ParticleSystem::prepare() {
     m_neighbors.setSkin(m_config.skin);
   }
   m_exclusions.resize(m_store.size());
+  m_maxRadius = 0.0;
+  for (double r : m_store.radius) m_maxRadius = std::max(m_maxRadius, r);
   // periodic separations assume wrapped positions
   if (m_config.periodic.any())
     for (auto& x : m_store.position) m_config.periodic.wrap(x);

@@ -82,7 +82,7 @@ class ParticleSystem {
   double gravitationalPotentialEnergy() const;  // -m g.x [J]
   std::size_t activeContactCount() const { return m_activeContacts; }
   const NeighborList& neighbors() const { return m_neighbors; }
-  double maxRadius() const;
+  double maxRadius() const;  // [m]; cached once the system is prepared (set-up, not per step)
   TimeStepAdvice timeStepAdvice(double referenceSpeed) const;
   // FNV-1a hash of positions, velocities and angular velocities (bitwise).
   std::uint64_t stateHash() const;
@@ -90,7 +90,6 @@ class ParticleSystem {
   // config().speedLimit (a blown-up run that is still finite).
   void checkFinite(double time) const;
 
-  // Particle count per thread loop below which OpenMP is not used.
  private:
   void prepare();  // pair-material table, skin, exclusions sizing
   void rebuildNeighbors();
@@ -100,6 +99,7 @@ class ParticleSystem {
   std::vector<Material> m_materials;
   std::vector<HertzPairMaterial> m_pairMaterials;  // (materials x materials)
   bool m_prepared = false;
+  double m_maxRadius = 0.0;  // largest particle radius, set by prepare() [m]
   PairExclusions m_exclusions;
   NeighborList m_neighbors;
   // per pair (neighbour-list order)
