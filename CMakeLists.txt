@@ -25,6 +25,11 @@ endif()
 # Common compile settings for every IceBond target.
 add_library(icebond_options INTERFACE)
 target_compile_options(icebond_options INTERFACE -Wall -Wextra -Wpedantic)
+# sqrt without the errno branch, and floating-point ops that may be evaluated speculatively so
+# that selects vectorise: nothing reads errno or traps on FP exceptions; rounding is unchanged
+target_compile_options(icebond_options INTERFACE -fno-math-errno -fno-trapping-math)
+# `#pragma omp simd` loops (the contact batch) vectorise with or without the OpenMP runtime
+target_compile_options(icebond_options INTERFACE -fopenmp-simd)
 if(ICEBOND_WERROR)
   target_compile_options(icebond_options INTERFACE -Werror)
 endif()

@@ -219,10 +219,11 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
     btVector3 aabbMin, aabbMax;
     leaf.shape->getAabb(shape.pose, aabbMin, aabbMax);
     if (leaf.shape->getShapeType() == STATIC_PLANE_PROXYTYPE) planeBounds(*leaf.shape, shape.pose, aabbMin, aabbMax);
+    const Eigen::Vector3d boxLo = toEigen(aabbMin), boxHi = toEigen(aabbMax);
     const Eigen::Vector3d pad = Eigen::Vector3d::Constant(reach);
     // candidates in grid-cell order: a deterministic order that needs no sort
     b.candidates.clear();
-    m_particles.neighbors().forEachParticleNear(toEigen(aabbMin) - pad, toEigen(aabbMax) + pad,
+    m_particles.neighbors().forEachParticleNear(boxLo - pad, boxHi + pad,
                                                 [&](std::uint32_t i) { b.candidates.push_back(i); });
     const long nc = long(b.candidates.size());
     b.touching.resize(nc);
@@ -232,7 +233,14 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
 #pragma omp parallel for schedule(dynamic, 64) if (nc > 256)
     for (long c = 0; c < nc; ++c) {
       const std::uint32_t i = b.candidates[c];
-      const SphereContact sc = sphereVsShape(store.position[i], store.radius[i], shape);
+      // the grid cells are coarse: most candidates miss the shape's bounding box by more than a radius
+      const Eigen::Vector3d& centre = store.position[i];
+      const double radius = store.radius[i];
+      if (((centre.array() + radius) < boxLo.array()).any() || ((centre.array() - radius) > boxHi.array()).any()) {
+        b.touching[c] = 0;
+        continue;
+      }
+      const SphereContact sc = sphereVsShape(centre, radius, shape);
       b.touching[c] = sc.touching;
       if (!sc.touching) continue;
       Eigen::Vector3d spring = b.previousSpring(i, leafIndex);

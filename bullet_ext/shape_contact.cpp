@@ -32,10 +32,10 @@ SphereContact fromSignedDistance(double signedDistance, double radius, const Eig
   return c;
 }
 
-SphereContact vsBox(const Eigen::Vector3d& centre, double radius, const btBoxShape& box, const PreparedShape& ps) {
+SphereContact vsBox(const Eigen::Vector3d& centre, double radius, const PreparedShape& ps) {
   const Eigen::Isometry3d& t = ps.toWorld;
   const Eigen::Vector3d local = ps.toLocal * centre;
-  const Eigen::Vector3d h = toEigen(box.getHalfExtentsWithMargin());
+  const Eigen::Vector3d& h = ps.halfExtents;
   const Eigen::Vector3d clamped = local.cwiseMax(-h).cwiseMin(h);
   const Eigen::Vector3d d = local - clamped;
   const double dist = d.norm();
@@ -56,19 +56,16 @@ SphereContact vsBox(const Eigen::Vector3d& centre, double radius, const btBoxSha
   return fromSignedDistance(-best, radius, t.linear() * n, t * surface);
 }
 
-SphereContact vsPlane(const Eigen::Vector3d& centre, double radius, const btStaticPlaneShape& plane,
-                      const PreparedShape& ps) {
-  const Eigen::Isometry3d& t = ps.toWorld;
-  const Eigen::Vector3d local = ps.toLocal * centre;
-  const Eigen::Vector3d n = toEigen(plane.getPlaneNormal()).normalized();
-  const double dist = n.dot(local) - plane.getPlaneConstant();
-  return fromSignedDistance(dist, radius, t.linear() * n, t * Eigen::Vector3d(local - dist * n));
+SphereContact vsPlane(const Eigen::Vector3d& centre, double radius, const PreparedShape& ps) {
+  const double dist = ps.planeNormal.dot(centre) - ps.planeOffset;
+  return fromSignedDistance(dist, radius, ps.planeNormal, centre - dist * ps.planeNormal);
 }
 
 // Solid of revolution about local axis `up` whose half-section in (rho, z) is the convex polygon
 // (0, zb) (rb, zb) (rt, zt) (0, zt): cylinders, cones and cone frustums. Exact distance.
-SphereContact vsRevolved(const Eigen::Vector3d& centre, double radius, const PreparedShape& ps, int up, double zb,
-                         double rb, double zt, double rt) {
+SphereContact vsRevolved(const Eigen::Vector3d& centre, double radius, const PreparedShape& ps) {
+  const int up = ps.up;
+  const double zb = ps.zb, rb = ps.rb, zt = ps.zt, rt = ps.rt;
   const Eigen::Isometry3d& t = ps.toWorld;
   const Eigen::Vector3d local = ps.toLocal * centre;
   Eigen::Vector3d axis = Eigen::Vector3d::Zero();
@@ -143,6 +140,52 @@ PreparedShape prepareShape(const btCollisionShape& shape, const btTransform& sha
   p.pose = shapeToWorld;
   p.toWorld = toEigen(shapeToWorld);
   p.toLocal = p.toWorld.inverse(Eigen::Isometry);
+  auto revolved = [&p](int up, double zb, double rb, double zt, double rt) {
+    p.kind = PreparedShape::Kind::Revolved;
+    p.up = up;
+    p.zb = zb; p.rb = rb; p.zt = zt; p.rt = rt;
+  };
+  switch (shape.getShapeType()) {
+    case SPHERE_SHAPE_PROXYTYPE:
+      p.kind = PreparedShape::Kind::Sphere;
+      p.sphereRadius = static_cast<const btSphereShape&>(shape).getRadius();
+      break;
+    case BOX_SHAPE_PROXYTYPE:
+      p.kind = PreparedShape::Kind::Box;
+      p.halfExtents = toEigen(static_cast<const btBoxShape&>(shape).getHalfExtentsWithMargin());
+      break;
+    case CYLINDER_SHAPE_PROXYTYPE: {
+      const auto& c = static_cast<const btCylinderShape&>(shape);
+      const int up = c.getUpAxis();
+      const double h = c.getHalfExtentsWithMargin()[up];
+      revolved(up, -h, c.getRadius(), h, c.getRadius());
+      break;
+    }
+    case CONE_SHAPE_PROXYTYPE: {
+      // the geometric cone (apex at +height/2); Bullet's collision margin is not added
+      const auto& c = static_cast<const btConeShape&>(shape);
+      const double h = 0.5 * c.getHeight();
+      revolved(c.getConeUpIndex(), -h, c.getRadius(), h, 0.0);
+      break;
+    }
+    case STATIC_PLANE_PROXYTYPE: {
+      const auto& plane = static_cast<const btStaticPlaneShape&>(shape);
+      const Eigen::Vector3d localNormal = toEigen(plane.getPlaneNormal()).normalized();
+      p.kind = PreparedShape::Kind::Plane;
+      p.planeNormal = p.toWorld.linear() * localNormal;
+      p.planeOffset = p.planeNormal.dot(p.toWorld * (plane.getPlaneConstant() * localNormal));
+      break;
+    }
+    default:
+      if (const auto* f = dynamic_cast<const ConeFrustumShape*>(&shape)) {
+        revolved(2, -f->halfHeight(), f->bottomRadius(), f->halfHeight(), f->topRadius());
+      } else if (shape.isConvex()) {
+        p.kind = PreparedShape::Kind::Convex;
+      } else {
+        throw std::invalid_argument(std::string("ice contact: unsupported Bullet shape '") + shape.getName() +
+                                    "' (use convex shapes, compounds of them, or static planes)");
+      }
+  }
   return p;
 }
 
@@ -152,43 +195,24 @@ SphereContact sphereVsShape(const Eigen::Vector3d& centre, double radius, const 
 }
 
 SphereContact sphereVsShape(const Eigen::Vector3d& centre, double radius, const PreparedShape& ps) {
-  const btCollisionShape& shape = *ps.shape;
-  const btTransform& shapeToWorld = ps.pose;
-  switch (shape.getShapeType()) {
-    case SPHERE_SHAPE_PROXYTYPE: {
-      const auto& s = static_cast<const btSphereShape&>(shape);
+  switch (ps.kind) {
+    case PreparedShape::Kind::Sphere: {
       const Eigen::Vector3d c = ps.toWorld.translation();
       const Eigen::Vector3d d = centre - c;
       const double dist = d.norm();
       const Eigen::Vector3d n = dist > 0 ? Eigen::Vector3d(d / dist) : Eigen::Vector3d::UnitZ();
-      return fromSignedDistance(dist - s.getRadius(), radius, n, c + s.getRadius() * n);
+      return fromSignedDistance(dist - ps.sphereRadius, radius, n, c + ps.sphereRadius * n);
     }
-    case BOX_SHAPE_PROXYTYPE:
-      return vsBox(centre, radius, static_cast<const btBoxShape&>(shape), ps);
-    case CYLINDER_SHAPE_PROXYTYPE: {
-      const auto& c = static_cast<const btCylinderShape&>(shape);
-      const int up = c.getUpAxis();
-      const double h = c.getHalfExtentsWithMargin()[up];
-      return vsRevolved(centre, radius, ps, up, -h, c.getRadius(), h, c.getRadius());
-    }
-    case CONE_SHAPE_PROXYTYPE: {
-      // the geometric cone (apex at +height/2); Bullet's collision margin is not added
-      const auto& c = static_cast<const btConeShape&>(shape);
-      const double h = 0.5 * c.getHeight();
-      return vsRevolved(centre, radius, ps, c.getConeUpIndex(), -h, c.getRadius(), h, 0.0);
-    }
-    case CUSTOM_CONVEX_SHAPE_TYPE:
-      if (const auto* f = dynamic_cast<const ConeFrustumShape*>(&shape))
-        return vsRevolved(centre, radius, ps, 2, -f->halfHeight(), f->bottomRadius(), f->halfHeight(),
-                          f->topRadius());
-      return vsConvex(centre, radius, static_cast<const btConvexShape&>(shape), shapeToWorld);
-    case STATIC_PLANE_PROXYTYPE:
-      return vsPlane(centre, radius, static_cast<const btStaticPlaneShape&>(shape), ps);
-    default:
-      if (shape.isConvex()) return vsConvex(centre, radius, static_cast<const btConvexShape&>(shape), shapeToWorld);
-      throw std::invalid_argument(std::string("ice contact: unsupported Bullet shape '") + shape.getName() +
-                                  "' (use convex shapes, compounds of them, or static planes)");
+    case PreparedShape::Kind::Box:
+      return vsBox(centre, radius, ps);
+    case PreparedShape::Kind::Plane:
+      return vsPlane(centre, radius, ps);
+    case PreparedShape::Kind::Revolved:
+      return vsRevolved(centre, radius, ps);
+    case PreparedShape::Kind::Convex:
+      break;
   }
+  return vsConvex(centre, radius, static_cast<const btConvexShape&>(*ps.shape), ps.pose);
 }
 
 }  // namespace icebond::btx

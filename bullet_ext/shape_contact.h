@@ -26,13 +26,23 @@ struct SphereContact {
 SphereContact sphereVsShape(const Eigen::Vector3d& centre, double radius, const btCollisionShape& shape,
                             const btTransform& shapeToWorld);
 
-// A shape at a pose with its transforms precomputed, for many queries against one pose (a body's
-// leaf shape in one step).
+// A shape at a pose with everything a query needs precomputed once (its kind, dimensions and
+// transforms), for many queries against one pose: a body's leaf shape in one step. Throws
+// std::invalid_argument for a shape ice contact does not support.
 struct PreparedShape {
+  enum class Kind { Sphere, Box, Plane, Revolved, Convex };
+  Kind kind = Kind::Convex;
   const btCollisionShape* shape = nullptr;
   btTransform pose;                                           // shape -> world
   Eigen::Isometry3d toWorld = Eigen::Isometry3d::Identity();  // shape -> world
   Eigen::Isometry3d toLocal = Eigen::Isometry3d::Identity();  // world -> shape
+  Eigen::Vector3d halfExtents = Eigen::Vector3d::Zero();      // Box (margin included) [m]
+  double sphereRadius = 0.0;                                  // Sphere [m]
+  Eigen::Vector3d planeNormal = Eigen::Vector3d::UnitZ();     // Plane: unit normal, world
+  double planeOffset = 0.0;                                   // Plane: normal . x on the plane [m]
+  // Revolved (cylinder, cone, cone frustum): local axis `up`, section (0,zb)-(rb,zb)-(rt,zt)-(0,zt)
+  int up = 2;
+  double zb = 0.0, rb = 0.0, zt = 0.0, rt = 0.0;
 };
 PreparedShape prepareShape(const btCollisionShape& shape, const btTransform& shapeToWorld);
 SphereContact sphereVsShape(const Eigen::Vector3d& centre, double radius, const PreparedShape& shape);

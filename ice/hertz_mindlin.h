@@ -40,55 +40,95 @@ struct ContactOutput {
   bool sliding = false;                             // the Coulomb cap was active
 };
 
+// The law on plain doubles and without branches, in two parts, so that the same code serves one
+// contact (hertzMindlinContact below) and `#pragma omp simd` loops over a batch of contacts (the
+// particle pair kernel, which runs each part over the whole batch: the square roots of one part
+// then overlap across contacts instead of waiting on each other).
+//
+// Part 1: the overlap-dependent coefficients.
+struct HertzCoefficients {
+  double kn = 0.0, kt = 0.0;          // [N/m]
+  double gammaN = 0.0, gammaT = 0.0;  // [N s/m], >= 0 for e <= 1
+};
+[[gnu::always_inline]] inline HertzCoefficients hertzCoefficients(const HertzPairMaterial& pm, double effectiveRadius,
+                                                                 double effectiveMass, double overlap) {
+  HertzCoefficients c;
+  const double sqrtRd = std::sqrt(effectiveRadius * overlap);
+  const double sn = 2.0 * pm.effectiveYoung * sqrtRd;  // Sn [N/m]
+  c.kn = (4.0 / 3.0) * pm.effectiveYoung * sqrtRd;
+  c.kt = 8.0 * pm.effectiveShear * sqrtRd;  // kt = St [N/m]
+  constexpr double kDampFactor = 1.8257418583505538;  // 2 sqrt(5/6)
+  c.gammaN = -kDampFactor * pm.beta * std::sqrt(sn * effectiveMass);
+  // sqrt(St m*) = sqrt(Sn m*) sqrt(St/Sn), and St/Sn = 4 G*/Y* is a constant of the pair
+  c.gammaT = c.gammaN * pm.shearToNormalStiffnessRoot;
+  return c;
+}
+
+// Part 2: forces from the coefficients, the geometry and the relative velocity of the contact
+// points; the spring (sx, sy, sz) is updated in place; sliding is 1 when the Coulomb cap was
+// active, else 0.
+[[gnu::always_inline]] inline void hertzMindlinForces(const HertzCoefficients& c, double friction, double overlap,
+                                                      double nx, double ny, double nz, double vx, double vy,
+                                                      double vz, double& sx, double& sy, double& sz, double dt,
+                                                      double& fx, double& fy, double& fz, double& normalForce,
+                                                      double& sliding) {
+  // normal: Fn = kn delta + gamma_n d(delta)/dt with d(delta)/dt = -vn, repulsive only
+  const double vn = vx * nx + vy * ny + vz * nz;  // > 0 when separating
+  const double fnRaw = c.kn * overlap - c.gammaN * vn;
+  const double fn = fnRaw > 0.0 ? fnRaw : 0.0;
+
+  // tangential: rotate the old spring into the current tangent plane, keeping its length
+  // (selects of operands, never of a sqrt or division itself, so a simd loop needs no branch)
+  const double tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
+  const double oldLength2 = sx * sx + sy * sy + sz * sz;
+  const double along = sx * nx + sy * ny + sz * nz;
+  const double newLength2 = oldLength2 - along * along;
+  const bool rescale = (oldLength2 > 0.0) & (newLength2 > 0.0);
+  const double keep = std::sqrt((rescale ? oldLength2 : 1.0) / (rescale ? newLength2 : 1.0));  // 1 if not
+  sx = (sx - along * nx) * keep + tx * dt;
+  sy = (sy - along * ny) * keep + ty * dt;
+  sz = (sz - along * nz) * keep + tz * dt;
+
+  // Ft = -kt s - gamma_t vt, capped at mu Fn; on the cap the spring is put back on the cone
+  // (-kt s - gamma_t vt = Ft): one division gives both ftMax/|Ft| and 1/kt
+  double gx = -c.kt * sx - c.gammaT * tx, gy = -c.kt * sy - c.gammaT * ty, gz = -c.kt * sz - c.gammaT * tz;
+  const double ftMax = friction * fn;
+  const double ft2 = gx * gx + gy * gy + gz * gz;
+  const bool slides = ft2 > ftMax * ftMax;
+  const double ftNorm = std::sqrt(ft2);
+  const double inverse = 1.0 / (slides ? ftNorm * c.kt : 1.0);
+  const double capScale = ftMax * c.kt * inverse;  // ftMax / |Ft|
+  const double inverseKt = ftNorm * inverse;       // 1 / kt
+  gx = slides ? gx * capScale : gx;
+  gy = slides ? gy * capScale : gy;
+  gz = slides ? gz * capScale : gz;
+  sx = slides ? -(gx + c.gammaT * tx) * inverseKt : sx;
+  sy = slides ? -(gy + c.gammaT * ty) * inverseKt : sy;
+  sz = slides ? -(gz + c.gammaT * tz) * inverseKt : sz;
+  fx = fn * nx + gx;
+  fy = fn * ny + gy;
+  fz = fn * nz + gz;
+  normalForce = fn;
+  sliding = slides ? 1.0 : 0.0;
+}
+
 // Evaluates the contact and advances the tangential spring in place.
 //   overlap            delta_n > 0 [m]
 //   normal             unit vector from j towards i
 //   relativeVelocity   velocity of i's contact point minus j's [m/s]
 //   spring             accumulated tangential displacement [m] (in/out), kept in the tangent plane
 //   effectiveRadius    R* [m], effectiveMass m* [kg], dt [s]
-[[gnu::always_inline]] inline ContactOutput hertzMindlinContact(const HertzPairMaterial& pm, double effectiveRadius,
-                                         double effectiveMass, double overlap, const Eigen::Vector3d& normal,
+inline ContactOutput hertzMindlinContact(const HertzPairMaterial& pm, double effectiveRadius, double effectiveMass,
+                                         double overlap, const Eigen::Vector3d& normal,
                                          const Eigen::Vector3d& relativeVelocity, Eigen::Vector3d& spring,
                                          double dt) {
   ContactOutput out;
-  const double sqrtRd = std::sqrt(effectiveRadius * overlap);
-  const double sn = 2.0 * pm.effectiveYoung * sqrtRd;  // Sn [N/m]
-  const double st = 8.0 * pm.effectiveShear * sqrtRd;  // St [N/m]
-  const double kn = (4.0 / 3.0) * pm.effectiveYoung * sqrtRd;
-  const double kt = st;
-  constexpr double kDampFactor = 1.8257418583505538;  // 2 sqrt(5/6)
-  const double gammaN = -kDampFactor * pm.beta * std::sqrt(sn * effectiveMass);
-  // sqrt(St m*) = sqrt(Sn m*) sqrt(St/Sn), and St/Sn = 4 G*/Y* is a constant of the pair
-  const double gammaT = gammaN * pm.shearToNormalStiffnessRoot;
-
-  // normal: Fn = kn delta + gamma_n d(delta)/dt, repulsive only
-  const double vn = relativeVelocity.dot(normal);  // > 0 when separating
-  const double overlapRate = -vn;
-  double fn = kn * overlap + gammaN * overlapRate;
-  if (fn < 0.0) fn = 0.0;
-  out.normalForce = fn;
-
-  // tangential: rotate the old spring into the current tangent plane, keeping its length
-  const Eigen::Vector3d vt = relativeVelocity - vn * normal;
-  const double oldLength2 = spring.squaredNorm();
-  if (oldLength2 > 0.0) {
-    const double along = spring.dot(normal);
-    spring -= along * normal;
-    const double newLength2 = oldLength2 - along * along;
-    if (newLength2 > 0.0 && along != 0.0) spring *= std::sqrt(oldLength2 / newLength2);
-  }
-  spring += vt * dt;
-
-  Eigen::Vector3d ft = -kt * spring - gammaT * vt;
-  const double ftMax = pm.friction * fn;
-  const double ftNorm2 = ft.squaredNorm();
-  if (ftNorm2 > ftMax * ftMax) {
-    out.sliding = true;
-    ft *= (ftNorm2 > 0.0 ? ftMax / std::sqrt(ftNorm2) : 0.0);
-    // put the spring back on the Coulomb cone: -kt s - gamma_t vt = ft
-    spring = kt > 0.0 ? Eigen::Vector3d(-(ft + gammaT * vt) / kt) : Eigen::Vector3d::Zero();
-  }
-  out.force = fn * normal + ft;
+  double sliding = 0.0;
+  const HertzCoefficients c = hertzCoefficients(pm, effectiveRadius, effectiveMass, overlap);
+  hertzMindlinForces(c, pm.friction, overlap, normal.x(), normal.y(), normal.z(), relativeVelocity.x(),
+                     relativeVelocity.y(), relativeVelocity.z(), spring.x(), spring.y(), spring.z(), dt,
+                     out.force.x(), out.force.y(), out.force.z(), out.normalForce, sliding);
+  out.sliding = sliding != 0.0;
   return out;
 }
 

@@ -81,7 +81,7 @@ void NeighborList::build(const std::vector<Eigen::Vector3d>& position, const std
   m_exclusionVersion = exclusions.version();
   if (n == 0) {
     m_rowStart.assign(1, 0);
-    m_partner.clear(); m_colStart.assign(1, 0); m_colPair.clear(); m_pairFirst.clear(); m_previousPair.clear();
+    m_partner.clear(); m_pairFirst.clear(); m_previousPair.clear();
     m_cellStart.clear();
     return;
   }
@@ -170,16 +170,6 @@ void NeighborList::build(const std::vector<Eigen::Vector3d>& position, const std
       m_partner[k++] = j;
     });
     std::sort(m_partner.begin() + m_rowStart[i], m_partner.begin() + m_rowStart[i + 1]);
-  }
-
-  // transposed index (pairs in which p is the second particle), in ascending pair order
-  m_colStart.assign(n + 1, 0);
-  for (std::uint32_t j : m_partner) ++m_colStart[j + 1];
-  std::partial_sum(m_colStart.begin(), m_colStart.end(), m_colStart.begin());
-  m_colPair.resize(m_partner.size());
-  {
-    std::vector<std::uint32_t> fill(m_colStart.begin(), m_colStart.end() - 1);
-    for (std::uint32_t k = 0; k < m_partner.size(); ++k) m_colPair[fill[m_partner[k]]++] = k;
   }
 
   // map each new pair to its index in the previous list (both rows sorted: merge)

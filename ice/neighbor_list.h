@@ -32,9 +32,6 @@ class NeighborList {
   const std::vector<std::uint32_t>& rowStart() const { return m_rowStart; }
   const std::vector<std::uint32_t>& partner() const { return m_partner; }
   std::size_t pairCount() const { return m_partner.size(); }
-  // Transposed: for particle p, colPair[colStart[p] .. colStart[p+1]-1] are the pairs (i, p), i < p.
-  const std::vector<std::uint32_t>& colStart() const { return m_colStart; }
-  const std::vector<std::uint32_t>& colPair() const { return m_colPair; }
   const std::vector<std::int64_t>& previousPairIndex() const { return m_previousPair; }
   // First particle (row) of each pair.
   const std::vector<std::uint32_t>& pairFirst() const { return m_pairFirst; }
@@ -83,7 +80,7 @@ class NeighborList {
   std::vector<std::uint32_t> m_cellParticle;  // particles sorted by cell
   std::vector<std::uint32_t> m_cellOf;        // cell of each particle at build
   // pair list
-  std::vector<std::uint32_t> m_rowStart, m_partner, m_colStart, m_colPair, m_pairFirst;
+  std::vector<std::uint32_t> m_rowStart, m_partner, m_pairFirst;
   std::vector<std::uint32_t> m_prevRowStart, m_prevPartner;
   std::vector<std::int64_t> m_previousPair;
   std::vector<Eigen::Vector3d> m_positionAtBuild;

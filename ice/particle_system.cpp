@@ -1,11 +1,16 @@
 #include "ice/particle_system.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
 
 #include "ice/validation.h"
+
+#ifdef ICEBOND_HAVE_OPENMP
+#include <omp.h>
+#endif
 
 namespace icebond::ice {
 
@@ -94,10 +99,207 @@ void ParticleSystem::rebuildNeighbors() {
     m_springScratch[k] = prev[k] >= 0 && std::size_t(prev[k]) < m_pairSpring.size() ? m_pairSpring[prev[k]]
                                                                                       : Eigen::Vector3d::Zero();
   m_pairSpring.swap(m_springScratch);
-  m_pairForce.resize(np);
-  m_pairTorqueI.resize(np);
-  m_pairTorqueJ.resize(np);
-  m_pairOverlap.resize(np);
+}
+
+void ParticleSystem::bodyLoads() {
+  const long n = long(m_store.size());
+  const Eigen::Vector3d g = m_config.gravity;
+  const double gMagnitude = g.norm();
+  const WaterConfig& water = m_config.water;
+  const auto& x = m_store.position;
+  const auto& v = m_store.velocity;
+  const auto& w = m_store.angularVelocity;
+  const auto& r = m_store.radius;
+  const auto& m = m_store.mass;
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (long i = 0; i < n; ++i) {
+    Eigen::Vector3d f = m[i] * g;
+    Eigen::Vector3d t = Eigen::Vector3d::Zero();
+    if (water.enabled) {
+      const WaterLoad wl = waterOnSphere(water, gMagnitude, x[i], r[i], v[i], w[i]);
+      f += wl.force;
+      t += wl.torque;
+    }
+    m_store.force[i] = f;
+    m_store.torque[i] = t;
+  }
+}
+
+namespace {
+
+// Touching pairs are collected into a batch and evaluated together, lane by lane (structure of
+// arrays), in three `omp simd` passes over the batch: geometry, Hertz coefficients, forces. Each
+// pass has one or two square roots or divisions per pair on its critical path; running a pass
+// over the whole batch lets those of different pairs overlap (one pair at a time waits ~100
+// cycles on its own chain of roots). Sums then go to the particles one lane at a time, in pair order.
+constexpr int kBatch = 16;
+struct alignas(64) PairBatch {
+  int count = 0;
+  std::uint32_t pair[kBatch], first[kBatch], second[kBatch];
+  // in: separation x_i - x_j, radii, masses, velocities, spring, pair material
+  double dx[kBatch], dy[kBatch], dz[kBatch], dist2[kBatch];
+  double ri[kBatch], rj[kBatch], mi[kBatch], mj[kBatch];
+  double vix[kBatch], viy[kBatch], viz[kBatch], wix[kBatch], wiy[kBatch], wiz[kBatch];
+  double vjx[kBatch], vjy[kBatch], vjz[kBatch], wjx[kBatch], wjy[kBatch], wjz[kBatch];
+  double sx[kBatch], sy[kBatch], sz[kBatch];
+  double young[kBatch], shear[kBatch], beta[kBatch], friction[kBatch], shearRoot[kBatch];
+  // between passes
+  double nx[kBatch], ny[kBatch], nz[kBatch], overlap[kBatch], armI[kBatch], armJ[kBatch];
+  double effR[kBatch], effM[kBatch];
+  double kn[kBatch], kt[kBatch], gammaN[kBatch], gammaT[kBatch];
+  // out: force on i, torques on i and j
+  double fx[kBatch], fy[kBatch], fz[kBatch];
+  double tix[kBatch], tiy[kBatch], tiz[kBatch], tjx[kBatch], tjy[kBatch], tjz[kBatch];
+};
+
+void evaluateBatch(PairBatch& b, double dt) {
+  const int count = b.count;
+  // pass 1: normal, overlap, contact arms, R* and m*
+#pragma omp simd
+  for (int l = 0; l < count; ++l) {
+    const double dist = std::sqrt(b.dist2[l]);
+    const double inverseDist = 1.0 / dist;
+    b.nx[l] = b.dx[l] * inverseDist;  // j -> i
+    b.ny[l] = b.dy[l] * inverseDist;
+    b.nz[l] = b.dz[l] * inverseDist;
+    const double reach = b.ri[l] + b.rj[l];
+    const double overlap = reach - dist;
+    b.overlap[l] = overlap;
+    // contact point halfway into the overlap; arms from the centres along -n (i) and +n (j)
+    b.armI[l] = b.ri[l] - 0.5 * overlap;
+    b.armJ[l] = b.rj[l] - 0.5 * overlap;
+    // R* = ri rj / (ri + rj), m* = mi mj / (mi + mj), with one division
+    const double massSum = b.mi[l] + b.mj[l];
+    const double inverse = 1.0 / (reach * massSum);
+    b.effR[l] = b.ri[l] * b.rj[l] * massSum * inverse;
+    b.effM[l] = b.mi[l] * b.mj[l] * reach * inverse;
+  }
+  // pass 2: Hertz stiffness and damping
+#pragma omp simd
+  for (int l = 0; l < count; ++l) {
+    HertzPairMaterial pm;
+    pm.effectiveYoung = b.young[l];
+    pm.effectiveShear = b.shear[l];
+    pm.beta = b.beta[l];
+    pm.shearToNormalStiffnessRoot = b.shearRoot[l];
+    const HertzCoefficients c = hertzCoefficients(pm, b.effR[l], b.effM[l], b.overlap[l]);
+    b.kn[l] = c.kn;
+    b.kt[l] = c.kt;
+    b.gammaN[l] = c.gammaN;
+    b.gammaT[l] = c.gammaT;
+  }
+  // pass 3: relative velocity of the contact points, forces, torques
+#pragma omp simd
+  for (int l = 0; l < count; ++l) {
+    const double nx = b.nx[l], ny = b.ny[l], nz = b.nz[l], armI = b.armI[l], armJ = b.armJ[l];
+    const double vx = (b.vix[l] - armI * (b.wiy[l] * nz - b.wiz[l] * ny)) - (b.vjx[l] + armJ * (b.wjy[l] * nz - b.wjz[l] * ny));
+    const double vy = (b.viy[l] - armI * (b.wiz[l] * nx - b.wix[l] * nz)) - (b.vjy[l] + armJ * (b.wjz[l] * nx - b.wjx[l] * nz));
+    const double vz = (b.viz[l] - armI * (b.wix[l] * ny - b.wiy[l] * nx)) - (b.vjz[l] + armJ * (b.wjx[l] * ny - b.wjy[l] * nx));
+    HertzCoefficients c;
+    c.kn = b.kn[l];
+    c.kt = b.kt[l];
+    c.gammaN = b.gammaN[l];
+    c.gammaT = b.gammaT[l];
+    double fx, fy, fz, fn, sliding;
+    hertzMindlinForces(c, b.friction[l], b.overlap[l], nx, ny, nz, vx, vy, vz, b.sx[l], b.sy[l], b.sz[l], dt, fx, fy,
+                       fz, fn, sliding);
+    b.fx[l] = fx;
+    b.fy[l] = fy;
+    b.fz[l] = fz;
+    // torques: arm_i x F = -armI n x F on i, arm_j x (-F) = -armJ n x F on j
+    const double cx = ny * fz - nz * fy, cy = nz * fx - nx * fz, cz = nx * fy - ny * fx;
+    b.tix[l] = -armI * cx; b.tiy[l] = -armI * cy; b.tiz[l] = -armI * cz;
+    b.tjx[l] = -armJ * cx; b.tjy[l] = -armJ * cy; b.tjz[l] = -armJ * cz;
+  }
+}
+
+}  // namespace
+
+std::size_t ParticleSystem::contactRows(std::uint32_t rowBegin, std::uint32_t rowEnd, Eigen::Vector3d* force,
+                                        Eigen::Vector3d* torque, std::uint32_t base, double dt) {
+  const auto& rowStart = m_neighbors.rowStart();
+  const auto& partner = m_neighbors.partner();
+  const auto& x = m_store.position;
+  const auto& v = m_store.velocity;
+  const auto& w = m_store.angularVelocity;
+  const auto& r = m_store.radius;
+  const auto& m = m_store.mass;
+  const auto& mat = m_store.material;
+  const PeriodicBox box = m_config.periodic;  // a local copy: stores to forces cannot alias it
+  const std::size_t nm = m_materials.size();
+  Eigen::Vector3d* spring = m_pairSpring.data();
+  PairBatch b;
+  auto flush = [&] {
+    evaluateBatch(b, dt);
+    for (int l = 0; l < b.count; ++l) {
+      const std::uint32_t i = b.first[l] - base, j = b.second[l] - base;
+      spring[b.pair[l]] = Eigen::Vector3d(b.sx[l], b.sy[l], b.sz[l]);
+      const Eigen::Vector3d f(b.fx[l], b.fy[l], b.fz[l]);
+      force[i] += f;
+      force[j] -= f;
+      torque[i] += Eigen::Vector3d(b.tix[l], b.tiy[l], b.tiz[l]);
+      torque[j] += Eigen::Vector3d(b.tjx[l], b.tjy[l], b.tjz[l]);
+    }
+    b.count = 0;
+  };
+  std::size_t active = 0;
+  for (std::uint32_t i = rowBegin; i < rowEnd; ++i) {
+    const Eigen::Vector3d xi = x[i];
+    const double ri = r[i];
+    const HertzPairMaterial* pairRow = &m_pairMaterials[std::size_t(mat[i]) * nm];
+    for (std::uint32_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
+      const std::uint32_t j = partner[k];
+      const Eigen::Vector3d d = box.minimumImage(xi - x[j]);
+      const double dist2 = d.squaredNorm();
+      const double reach = ri + r[j];
+      if (dist2 >= reach * reach) {
+        spring[k].setZero();  // a pair that separates forgets its history
+        continue;
+      }
+      ++active;
+      const int l = b.count++;
+      b.pair[l] = k;
+      b.first[l] = i;
+      b.second[l] = j;
+      b.dx[l] = d.x(); b.dy[l] = d.y(); b.dz[l] = d.z(); b.dist2[l] = dist2;
+      b.ri[l] = ri; b.rj[l] = r[j]; b.mi[l] = m[i]; b.mj[l] = m[j];
+      b.vix[l] = v[i].x(); b.viy[l] = v[i].y(); b.viz[l] = v[i].z();
+      b.wix[l] = w[i].x(); b.wiy[l] = w[i].y(); b.wiz[l] = w[i].z();
+      b.vjx[l] = v[j].x(); b.vjy[l] = v[j].y(); b.vjz[l] = v[j].z();
+      b.wjx[l] = w[j].x(); b.wjy[l] = w[j].y(); b.wjz[l] = w[j].z();
+      b.sx[l] = spring[k].x(); b.sy[l] = spring[k].y(); b.sz[l] = spring[k].z();
+      const HertzPairMaterial& pm = pairRow[mat[j]];
+      b.young[l] = pm.effectiveYoung; b.shear[l] = pm.effectiveShear; b.beta[l] = pm.beta;
+      b.friction[l] = pm.friction; b.shearRoot[l] = pm.shearToNormalStiffnessRoot;
+      if (b.count == kBatch) flush();
+    }
+  }
+  if (b.count > 0) flush();
+  return active;
+}
+
+void ParticleSystem::partitionRows(int threads) {
+  const auto& rowStart = m_neighbors.rowStart();
+  const auto& partner = m_neighbors.partner();
+  const std::uint32_t n = std::uint32_t(m_store.size());
+  const double pairs = double(m_neighbors.pairCount());
+  m_chunks.resize(std::size_t(threads));
+  std::uint32_t row = 0;
+  for (int c = 0; c < threads; ++c) {
+    RowChunk& chunk = m_chunks[std::size_t(c)];
+    chunk.rowBegin = row;
+    const double target = pairs * double(c + 1) / double(threads);
+    while (row < n && (c == threads - 1 || double(rowStart[row + 1]) <= target)) ++row;
+    chunk.rowEnd = row;
+    std::uint32_t touchEnd = chunk.rowEnd;
+    for (std::uint32_t k = rowStart[chunk.rowBegin]; k < rowStart[chunk.rowEnd]; ++k)
+      touchEnd = std::max(touchEnd, partner[k] + 1);  // partners are > their row
+    chunk.touchBegin = chunk.rowBegin;
+    chunk.touchEnd = touchEnd;
+    chunk.force.resize(touchEnd - chunk.touchBegin);
+    chunk.torque.resize(touchEnd - chunk.touchBegin);
+  }
+  m_chunksForBuild = m_neighbors.buildCount();
 }
 
 void ParticleSystem::computeForces(double dt) {
@@ -107,81 +309,43 @@ void ParticleSystem::computeForces(double dt) {
     rebuildNeighbors();
     m_forceRebuild = false;
   }
+  bodyLoads();
 
-  const auto& first = m_neighbors.pairFirst();
-  const auto& second = m_neighbors.partner();
-  const long np = long(m_neighbors.pairCount());
-  const auto& x = m_store.position;
-  const auto& v = m_store.velocity;
-  const auto& w = m_store.angularVelocity;
-  const auto& r = m_store.radius;
-  const auto& m = m_store.mass;
-  const auto& mat = m_store.material;
-  const PeriodicBox& box = m_config.periodic;
-  const std::size_t nm = m_materials.size();
-
-  // pass 1: every listed pair, force into pair arrays (no write conflicts)
-  std::size_t active = 0;
-#pragma omp parallel for schedule(static) reduction(+ : active) if (np > 2048)
-  for (long k = 0; k < np; ++k) {
-    const std::uint32_t i = first[k], j = second[k];
-    const Eigen::Vector3d d = box.minimumImage(x[i] - x[j]);
-    const double dist2 = d.squaredNorm();
-    const double reach = r[i] + r[j];
-    if (dist2 >= reach * reach) {
-      m_pairSpring[k].setZero();
-      m_pairForce[k].setZero();
-      m_pairTorqueI[k].setZero();
-      m_pairTorqueJ[k].setZero();
-      m_pairOverlap[k] = 0.0;
-      continue;
+  const std::uint32_t n = std::uint32_t(m_store.size());
+  int threads = 1;
+#ifdef ICEBOND_HAVE_OPENMP
+  if (m_neighbors.pairCount() > 8192) threads = omp_get_max_threads();
+#endif
+  if (threads <= 1) {
+    m_activeContacts = contactRows(0, n, m_store.force.data(), m_store.torque.data(), 0, dt);
+  } else {
+    if (int(m_chunks.size()) != threads || m_chunksForBuild != m_neighbors.buildCount()) partitionRows(threads);
+    std::size_t active = 0;
+#pragma omp parallel num_threads(threads) reduction(+ : active)
+    {
+#ifdef ICEBOND_HAVE_OPENMP
+      const int self = omp_get_thread_num(), team = omp_get_num_threads();
+#else
+      const int self = 0, team = 1;
+#endif
+      for (int c = self; c < threads; c += team) {  // a smaller team than asked still covers every chunk
+        RowChunk& chunk = m_chunks[std::size_t(c)];
+        std::fill(chunk.force.begin(), chunk.force.end(), Eigen::Vector3d::Zero());
+        std::fill(chunk.torque.begin(), chunk.torque.end(), Eigen::Vector3d::Zero());
+        active += contactRows(chunk.rowBegin, chunk.rowEnd, chunk.force.data(), chunk.torque.data(),
+                              chunk.touchBegin, dt);
+      }
     }
-    ++active;
-    const double dist = std::sqrt(dist2);
-    const Eigen::Vector3d n = d / dist;  // j -> i
-    const double overlap = reach - dist;
-    const Eigen::Vector3d armI = -(r[i] - 0.5 * overlap) * n;
-    const Eigen::Vector3d armJ = (r[j] - 0.5 * overlap) * n;
-    const Eigen::Vector3d vRel = (v[i] + w[i].cross(armI)) - (v[j] + w[j].cross(armJ));
-    const double effR = r[i] * r[j] / reach;
-    const double effM = m[i] * m[j] / (m[i] + m[j]);
-    const ContactOutput c = hertzMindlinContact(m_pairMaterials[std::size_t(mat[i]) * nm + mat[j]], effR, effM,
-                                                overlap, n, vRel, m_pairSpring[k], dt);
-    m_pairForce[k] = c.force;
-    m_pairTorqueI[k] = armI.cross(c.force);
-    m_pairTorqueJ[k] = armJ.cross(-c.force);
-    m_pairOverlap[k] = overlap;
-  }
-  m_activeContacts = active;
-
-  // pass 2: gather per particle in a fixed order, plus gravity and water
-  const auto& rowStart = m_neighbors.rowStart();
-  const auto& colStart = m_neighbors.colStart();
-  const auto& colPair = m_neighbors.colPair();
-  const long n = long(m_store.size());
-  const Eigen::Vector3d g = m_config.gravity;
-  const double gMagnitude = g.norm();
-  const WaterConfig& water = m_config.water;
-#pragma omp parallel for schedule(static) if (n > 1024)
-  for (long i = 0; i < n; ++i) {
-    Eigen::Vector3d f = m[i] * g;
-    Eigen::Vector3d t = Eigen::Vector3d::Zero();
-    for (std::uint32_t k = rowStart[i]; k < rowStart[i + 1]; ++k) {
-      f += m_pairForce[k];
-      t += m_pairTorqueI[k];
+    m_activeContacts = active;
+    // sum the partial buffers in chunk order
+    for (const RowChunk& chunk : m_chunks) {
+      const long begin = long(chunk.touchBegin), end = long(chunk.touchEnd);
+#pragma omp parallel for schedule(static) num_threads(threads)
+      for (long p = begin; p < end; ++p) {
+        m_store.force[p] += chunk.force[p - begin];
+        m_store.torque[p] += chunk.torque[p - begin];
+      }
     }
-    for (std::uint32_t c = colStart[i]; c < colStart[i + 1]; ++c) {
-      const std::uint32_t k = colPair[c];
-      f -= m_pairForce[k];
-      t += m_pairTorqueJ[k];
-    }
-    if (water.enabled) {
-      const WaterLoad wl = waterOnSphere(water, gMagnitude, x[i], r[i], v[i], w[i]);
-      f += wl.force;
-      t += wl.torque;
-    }
-    m_store.force[i] = f;
-    m_store.torque[i] = t;
   }
   for (auto& model : m_interactions) model->addForces(*this, dt);
 }
@@ -225,7 +389,11 @@ void ParticleSystem::integrate(double dt) {
     const Eigen::Quaterniond next(a.w() - h.dot(a.vec()), a.x() + h.x() * a.w() + h.y() * a.z() - h.z() * a.y(),
                                   a.y() + h.y() * a.w() + h.z() * a.x() - h.x() * a.z(),
                                   a.z() + h.z() * a.w() + h.x() * a.y() - h.y() * a.x());
-    q[i] = next.normalized();
+    // renormalise; |next|^2 = 1 + eps with eps ~ (|w| dt / 2)^2, where one Newton step for
+    // 1/sqrt, (3 - |next|^2) / 2, is exact to ~eps^2 and needs neither sqrt nor division
+    const double norm2 = next.coeffs().squaredNorm();
+    const double scale = std::abs(norm2 - 1.0) < 1e-7 ? 0.5 * (3.0 - norm2) : 1.0 / std::sqrt(norm2);
+    q[i].coeffs() = next.coeffs() * scale;
   }
 }
 
@@ -255,11 +423,12 @@ double ParticleSystem::contactElasticEnergy() const {
   const auto& first = m_neighbors.pairFirst();
   const auto& second = m_neighbors.partner();
   const std::size_t nm = m_materials.size();
-  for (std::size_t k = 0; k < m_pairOverlap.size(); ++k) {
-    const double delta = m_pairOverlap[k];
-    if (delta <= 0.0) continue;
+  for (std::size_t k = 0; k < m_pairSpring.size(); ++k) {
     const std::uint32_t i = first[k], j = second[k];
-    const double effR = m_store.radius[i] * m_store.radius[j] / (m_store.radius[i] + m_store.radius[j]);
+    const double reach = m_store.radius[i] + m_store.radius[j];
+    const double delta = reach - m_config.periodic.minimumImage(m_store.position[i] - m_store.position[j]).norm();
+    if (delta <= 0.0) continue;
+    const double effR = m_store.radius[i] * m_store.radius[j] / reach;
     const HertzPairMaterial& pm = m_pairMaterials[std::size_t(m_store.material[i]) * nm + m_store.material[j]];
     e += hertzElasticEnergy(pm.effectiveYoung, effR, delta);
     const double kt = 8.0 * pm.effectiveShear * std::sqrt(effR * delta);

@@ -78,7 +78,9 @@ class ParticleSystem {
   // integrate()). After computeForces() at time t, the kinetic energy at t is that of
   // v + (dt/2) F/m (and likewise for spin): the energy diagnostic that matches the scheme [J].
   double synchronizedKineticEnergy(double dt) const;
-  double contactElasticEnergy() const;        // Hertz normal + tangential spring energy [J]
+  // Hertz normal + tangential spring energy of the listed pairs at the current positions, with the
+  // springs of the last computeForces() (so: call it between computeForces() and integrate()) [J].
+  double contactElasticEnergy() const;
   double gravitationalPotentialEnergy() const;  // -m g.x [J]
   std::size_t activeContactCount() const { return m_activeContacts; }
   const NeighborList& neighbors() const { return m_neighbors; }
@@ -102,13 +104,28 @@ class ParticleSystem {
   double m_maxRadius = 0.0;  // largest particle radius, set by prepare() [m]
   PairExclusions m_exclusions;
   NeighborList m_neighbors;
+  // Gravity and water on every particle: overwrites force/torque (the step's zeroing).
+  void bodyLoads();
+  // Hertz–Mindlin over the pair-list rows [rowBegin, rowEnd), each pair evaluated once and its
+  // force added to both particles: force[p - base] += ... (base: first index the buffer holds).
+  // Returns the number of touching pairs.
+  std::size_t contactRows(std::uint32_t rowBegin, std::uint32_t rowEnd, Eigen::Vector3d* force,
+                          Eigen::Vector3d* torque, std::uint32_t base, double dt);
+  // Several threads: contiguous row chunks with equal pair counts, each adding into its own buffer
+  // over the particle range it touches; the buffers are summed in chunk order afterwards, so the
+  // result is the same for a given thread count.
+  void partitionRows(int threads);
+
   // per pair (neighbour-list order)
   std::vector<Eigen::Vector3d> m_pairSpring;   // tangential spring [m]
-  std::vector<Eigen::Vector3d> m_pairForce;    // force on the first particle [N]
-  std::vector<Eigen::Vector3d> m_pairTorqueI;  // torque on the first particle [N m]
-  std::vector<Eigen::Vector3d> m_pairTorqueJ;  // torque on the second particle [N m]
-  std::vector<double> m_pairOverlap;           // > 0 in contact [m]
   std::vector<Eigen::Vector3d> m_springScratch;
+  struct RowChunk {
+    std::uint32_t rowBegin = 0, rowEnd = 0;      // rows (first particles) of the chunk
+    std::uint32_t touchBegin = 0, touchEnd = 0;  // particle range its pairs write to
+    std::vector<Eigen::Vector3d> force, torque;  // (touchEnd - touchBegin) partial sums
+  };
+  std::vector<RowChunk> m_chunks;
+  std::uint64_t m_chunksForBuild = ~0ull;  // neighbour build the chunks were cut for
   std::size_t m_activeContacts = 0;
   bool m_forceRebuild = false;
   std::vector<std::shared_ptr<ParticleInteraction>> m_interactions;

@@ -33,8 +33,18 @@ struct PeriodicBox {
 
   // Brings a position back into [lower, upper) along the periodic axes.
   void wrap(Eigen::Vector3d& p) const {
-    if (periodicX) p.x() -= lengthX() * std::floor((p.x() - lower.x()) / lengthX());
-    if (periodicY) p.y() -= lengthY() * std::floor((p.y() - lower.y()) / lengthY());
+    if (periodicX) wrapCoordinate(p.x(), lower.x(), upper.x());
+    if (periodicY) wrapCoordinate(p.y(), lower.y(), upper.y());
+  }
+  // Integration calls this every step for every particle: inside, or one period out (the usual
+  // cases), it needs no division.
+  static void wrapCoordinate(double& c, double lo, double hi) {
+    if (c >= lo && c < hi) return;
+    const double l = hi - lo;
+    if (c >= hi && c < hi + l) c -= l;
+    else if (c < lo && c >= lo - l) c += l;
+    else c -= l * std::floor((c - lo) / l);
+    if (c >= hi || c < lo) c = lo;  // rounding put it on the upper edge: it was within an ulp of lo
   }
 
   void validate() const;

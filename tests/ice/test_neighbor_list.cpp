@@ -44,14 +44,6 @@ void checkAgainstBruteForce(const PeriodicBox& box) {
       got.insert({int(i), int(nl.partner()[k])});
     }
   EXPECT_EQ(got, bruteForce(x, r, 0.1, box, ex));
-  // transposed index lists each pair once under its second particle
-  std::size_t total = 0;
-  for (std::size_t p = 0; p + 1 < nl.colStart().size(); ++p)
-    for (std::uint32_t c = nl.colStart()[p]; c < nl.colStart()[p + 1]; ++c) {
-      EXPECT_EQ(nl.partner()[nl.colPair()[c]], p);
-      ++total;
-    }
-  EXPECT_EQ(total, nl.pairCount());
 }
 }  // namespace
 

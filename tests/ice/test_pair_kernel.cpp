@@ -1,0 +1,111 @@
+// The particle pair kernel (batched, structure-of-arrays, simd passes) against a direct evaluation:
+// for random oblique contacts with spin, between spheres of different sizes and materials, every
+// particle's force and torque must equal the sum over its contacts of the single-contact law
+// (hertzMindlinContact) with the contact geometry written out here. Many pairs, so that batches
+// fill, flush and end part-full; two steps, so that springs carried from the first count.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#ifdef ICEBOND_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+#include "ice/particle_system.h"
+#include "tests/test_support.h"
+
+using namespace icebond::ice;
+
+namespace {
+
+// Reference: forces and torques from scratch, pair by pair, with the single-contact law.
+void referenceForces(const ParticleSystem& ps, std::vector<Eigen::Vector3d>& springs, double dt,
+                     std::vector<Eigen::Vector3d>& force, std::vector<Eigen::Vector3d>& torque) {
+  const ParticleStore& st = ps.store();
+  const NeighborList& nl = ps.neighbors();
+  force.assign(st.size(), Eigen::Vector3d::Zero());
+  torque.assign(st.size(), Eigen::Vector3d::Zero());
+  for (std::size_t i = 0; i < st.size(); ++i) force[i] = st.mass[i] * ps.config().gravity;
+  for (std::size_t i = 0; i + 1 < nl.rowStart().size(); ++i)
+    for (std::uint32_t k = nl.rowStart()[i]; k < nl.rowStart()[i + 1]; ++k) {
+      const std::uint32_t j = nl.partner()[k];
+      const Eigen::Vector3d d = st.position[i] - st.position[j];
+      const double reach = st.radius[i] + st.radius[j];
+      if (d.norm() >= reach) {
+        springs[k].setZero();
+        continue;
+      }
+      const Eigen::Vector3d n = d.normalized();
+      const double overlap = reach - d.norm();
+      const Eigen::Vector3d armI = -(st.radius[i] - 0.5 * overlap) * n;
+      const Eigen::Vector3d armJ = (st.radius[j] - 0.5 * overlap) * n;
+      const Eigen::Vector3d vRel = (st.velocity[i] + st.angularVelocity[i].cross(armI)) -
+                                   (st.velocity[j] + st.angularVelocity[j].cross(armJ));
+      const double effR = st.radius[i] * st.radius[j] / reach;
+      const double effM = st.mass[i] * st.mass[j] / (st.mass[i] + st.mass[j]);
+      const ContactOutput c = hertzMindlinContact(ps.pairMaterial(st.material[i], st.material[j]), effR, effM,
+                                                  overlap, n, vRel, springs[k], dt);
+      force[i] += c.force;
+      force[j] -= c.force;
+      torque[i] += armI.cross(c.force);
+      torque[j] += armJ.cross(-c.force);
+    }
+}
+
+// Runs the comparison on a side^3 lattice with the given thread count.
+void compareWithReference(int side, int threads, std::size_t minContacts) {
+  icebond::testing::OneThread restore;
+#ifdef ICEBOND_HAVE_OPENMP
+  omp_set_num_threads(threads);
+#else
+  (void)threads;
+#endif
+  ParticleSystem ps;
+  Material soft = defaultIce();
+  soft.youngsModulus = 1e9;
+  soft.friction = 0.6;
+  soft.restitution = 0.4;
+  const std::uint16_t softIndex = ps.addMaterial(soft);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  // a jittered cubic lattice, spacing a little under the mean diameter: ~3 contacts per sphere
+  for (int a = 0; a < side; ++a)
+    for (int b = 0; b < side; ++b)
+      for (int c = 0; c < side; ++c) {
+        const Eigen::Vector3d x = 0.9 * Eigen::Vector3d(a, b, c) + 0.03 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+        const std::size_t k = ps.addParticle(x, 0.47 + 0.03 * u(rng), (a + b + c) % 3 == 0 ? softIndex : 0);
+        ps.store().velocity[k] = 0.5 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+        ps.store().angularVelocity[k] = 2.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+      }
+  const double dt = 1e-5;
+  ps.computeForces(dt);  // builds the list and the springs of step 1
+  ASSERT_GT(ps.activeContactCount(), minContacts) << "the case must have many contacts";
+  // step 2, from the same state, with the springs of step 1, in both implementations
+  std::vector<Eigen::Vector3d> springs(ps.neighbors().pairCount(), Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d> f, t;
+  referenceForces(ps, springs, dt, f, t);  // replays step 1 on the reference springs
+  ps.computeForces(dt);
+  referenceForces(ps, springs, dt, f, t);
+  double maxForce = 0.0, maxTorque = 0.0, errForce = 0.0, errTorque = 0.0;
+  for (std::size_t i = 0; i < ps.store().size(); ++i) {
+    maxForce = std::max(maxForce, f[i].norm());
+    maxTorque = std::max(maxTorque, t[i].norm());
+    errForce = std::max(errForce, (ps.store().force[i] - f[i]).norm());
+    errTorque = std::max(errTorque, (ps.store().torque[i] - t[i]).norm());
+  }
+  // the same law in a different arithmetic order (one division for R* and m*, n x F for torques):
+  // agreement to round-off, 1e-12 of the largest load
+  EXPECT_LT(errForce, 1e-12 * maxForce);
+  EXPECT_LT(errTorque, 1e-12 * maxTorque);
+}
+
+}  // namespace
+
+TEST(PairKernel, MatchesSingleContactLawPairByPair) {
+  compareWithReference(7, 1, 300);  // several batches of 16 and a part-full last one
+}
+
+TEST(PairKernel, ThreadChunksMatchSingleContactLaw) {
+  // over 8192 listed pairs: the rows are cut into per-thread chunks with partial-sum buffers
+  compareWithReference(16, 2, 8000);
+}
