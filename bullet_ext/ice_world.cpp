@@ -56,7 +56,7 @@ struct IceWorld::IceBody {
   // per-candidate scratch (reused every step: no allocation in steady state)
   std::vector<std::uint32_t> candidates;
   std::vector<std::uint8_t> touching;
-  std::vector<Eigen::Vector3d> force, arm, spring;
+  std::vector<Eigen::Vector3d> force, moment, spring;  // on the particle; on the body about its COM
 
   Eigen::Vector3d previousSpring(std::uint32_t particleIndex, std::uint32_t leafIndex) const {
     for (std::int32_t k = firstContact[particleIndex]; k >= 0; k = previous.next[k])
@@ -228,9 +228,11 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
     const long nc = long(b.candidates.size());
     b.touching.resize(nc);
     b.force.resize(nc);
-    b.arm.resize(nc);
+    b.moment.resize(nc);
     b.spring.resize(nc);
-#pragma omp parallel for schedule(dynamic, 64) if (nc > 256)
+    // A particle is a candidate of a leaf at most once, so the loop adds straight into the particle
+    // forces without conflicts; the body's wrench is summed afterwards in candidate order.
+#pragma omp parallel for schedule(static) if (nc > 256)
     for (long c = 0; c < nc; ++c) {
       const std::uint32_t i = b.candidates[c];
       // the grid cells are coarse: most candidates miss the shape's bounding box by more than a radius
@@ -244,27 +246,24 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
       b.touching[c] = sc.touching;
       if (!sc.touching) continue;
       Eigen::Vector3d spring = b.previousSpring(i, leafIndex);
-      const Eigen::Vector3d arm = -(store.radius[i] - 0.5 * sc.overlap) * sc.normal;  // centre -> contact
-      const Eigen::Vector3d point = store.position[i] + arm;
+      const Eigen::Vector3d arm = -(radius - 0.5 * sc.overlap) * sc.normal;  // centre -> contact
+      const Eigen::Vector3d point = centre + arm;
       const Eigen::Vector3d vRel =
           (store.velocity[i] + store.angularVelocity[i].cross(arm)) - (bodyV + bodyW.cross(point - com));
-      const ice::ContactOutput out =
-          ice::hertzMindlinContact(b.pair[store.material[i]], store.radius[i], store.mass[i], sc.overlap,
-                                   sc.normal, vRel, spring, dt);
+      const ice::ContactOutput out = ice::hertzMindlinContact(b.pair[store.material[i]], radius, store.mass[i],
+                                                              sc.overlap, sc.normal, vRel, spring, dt);
+      store.force[i] += out.force;
+      store.torque[i] += arm.cross(out.force);
       b.force[c] = out.force;
-      b.arm[c] = arm;
+      b.moment[c] = (point - com).cross(-out.force);
       b.spring[c] = spring;
     }
-    // apply in candidate order: deterministic sums
+    // the body's wrench and the contact history, in candidate order: deterministic sums
     for (long c = 0; c < nc; ++c) {
       if (!b.touching[c]) continue;
-      const std::uint32_t i = b.candidates[c];
-      store.force[i] += b.force[c];
-      store.torque[i] += b.arm[c].cross(b.force[c]);
-      const Eigen::Vector3d point = store.position[i] + b.arm[c];
       b.wrench.force -= b.force[c];
-      b.wrench.torqueAboutCom += (point - com).cross(-b.force[c]);
-      b.current.particle.push_back(i);
+      b.wrench.torqueAboutCom += b.moment[c];
+      b.current.particle.push_back(b.candidates[c]);
       b.current.leaf.push_back(leafIndex);
       b.current.spring.push_back(b.spring[c]);
       ++b.contacts;

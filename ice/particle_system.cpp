@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ice/pair_batch.h"
 #include "ice/validation.h"
 
 #ifdef ICEBOND_HAVE_OPENMP
@@ -111,7 +112,7 @@ void ParticleSystem::bodyLoads() {
   const auto& w = m_store.angularVelocity;
   const auto& r = m_store.radius;
   const auto& m = m_store.mass;
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp parallel for schedule(static) if (n > 1024)
   for (long i = 0; i < n; ++i) {
     Eigen::Vector3d f = m[i] * g;
     Eigen::Vector3d t = Eigen::Vector3d::Zero();
@@ -124,96 +125,6 @@ void ParticleSystem::bodyLoads() {
     m_store.torque[i] = t;
   }
 }
-
-namespace {
-
-// Touching pairs are collected into a batch and evaluated together, lane by lane (structure of
-// arrays), in three `omp simd` passes over the batch: geometry, Hertz coefficients, forces. Each
-// pass has one or two square roots or divisions per pair on its critical path; running a pass
-// over the whole batch lets those of different pairs overlap (one pair at a time waits ~100
-// cycles on its own chain of roots). Sums then go to the particles one lane at a time, in pair order.
-constexpr int kBatch = 16;
-struct alignas(64) PairBatch {
-  int count = 0;
-  std::uint32_t pair[kBatch], first[kBatch], second[kBatch];
-  // in: separation x_i - x_j, radii, masses, velocities, spring, pair material
-  double dx[kBatch], dy[kBatch], dz[kBatch], dist2[kBatch];
-  double ri[kBatch], rj[kBatch], mi[kBatch], mj[kBatch];
-  double vix[kBatch], viy[kBatch], viz[kBatch], wix[kBatch], wiy[kBatch], wiz[kBatch];
-  double vjx[kBatch], vjy[kBatch], vjz[kBatch], wjx[kBatch], wjy[kBatch], wjz[kBatch];
-  double sx[kBatch], sy[kBatch], sz[kBatch];
-  double young[kBatch], shear[kBatch], beta[kBatch], friction[kBatch], shearRoot[kBatch];
-  // between passes
-  double nx[kBatch], ny[kBatch], nz[kBatch], overlap[kBatch], armI[kBatch], armJ[kBatch];
-  double effR[kBatch], effM[kBatch];
-  double kn[kBatch], kt[kBatch], gammaN[kBatch], gammaT[kBatch];
-  // out: force on i, torques on i and j
-  double fx[kBatch], fy[kBatch], fz[kBatch];
-  double tix[kBatch], tiy[kBatch], tiz[kBatch], tjx[kBatch], tjy[kBatch], tjz[kBatch];
-};
-
-void evaluateBatch(PairBatch& b, double dt) {
-  const int count = b.count;
-  // pass 1: normal, overlap, contact arms, R* and m*
-#pragma omp simd
-  for (int l = 0; l < count; ++l) {
-    const double dist = std::sqrt(b.dist2[l]);
-    const double inverseDist = 1.0 / dist;
-    b.nx[l] = b.dx[l] * inverseDist;  // j -> i
-    b.ny[l] = b.dy[l] * inverseDist;
-    b.nz[l] = b.dz[l] * inverseDist;
-    const double reach = b.ri[l] + b.rj[l];
-    const double overlap = reach - dist;
-    b.overlap[l] = overlap;
-    // contact point halfway into the overlap; arms from the centres along -n (i) and +n (j)
-    b.armI[l] = b.ri[l] - 0.5 * overlap;
-    b.armJ[l] = b.rj[l] - 0.5 * overlap;
-    // R* = ri rj / (ri + rj), m* = mi mj / (mi + mj), with one division
-    const double massSum = b.mi[l] + b.mj[l];
-    const double inverse = 1.0 / (reach * massSum);
-    b.effR[l] = b.ri[l] * b.rj[l] * massSum * inverse;
-    b.effM[l] = b.mi[l] * b.mj[l] * reach * inverse;
-  }
-  // pass 2: Hertz stiffness and damping
-#pragma omp simd
-  for (int l = 0; l < count; ++l) {
-    HertzPairMaterial pm;
-    pm.effectiveYoung = b.young[l];
-    pm.effectiveShear = b.shear[l];
-    pm.beta = b.beta[l];
-    pm.shearToNormalStiffnessRoot = b.shearRoot[l];
-    const HertzCoefficients c = hertzCoefficients(pm, b.effR[l], b.effM[l], b.overlap[l]);
-    b.kn[l] = c.kn;
-    b.kt[l] = c.kt;
-    b.gammaN[l] = c.gammaN;
-    b.gammaT[l] = c.gammaT;
-  }
-  // pass 3: relative velocity of the contact points, forces, torques
-#pragma omp simd
-  for (int l = 0; l < count; ++l) {
-    const double nx = b.nx[l], ny = b.ny[l], nz = b.nz[l], armI = b.armI[l], armJ = b.armJ[l];
-    const double vx = (b.vix[l] - armI * (b.wiy[l] * nz - b.wiz[l] * ny)) - (b.vjx[l] + armJ * (b.wjy[l] * nz - b.wjz[l] * ny));
-    const double vy = (b.viy[l] - armI * (b.wiz[l] * nx - b.wix[l] * nz)) - (b.vjy[l] + armJ * (b.wjz[l] * nx - b.wjx[l] * nz));
-    const double vz = (b.viz[l] - armI * (b.wix[l] * ny - b.wiy[l] * nx)) - (b.vjz[l] + armJ * (b.wjx[l] * ny - b.wjy[l] * nx));
-    HertzCoefficients c;
-    c.kn = b.kn[l];
-    c.kt = b.kt[l];
-    c.gammaN = b.gammaN[l];
-    c.gammaT = b.gammaT[l];
-    double fx, fy, fz, fn, sliding;
-    hertzMindlinForces(c, b.friction[l], b.overlap[l], nx, ny, nz, vx, vy, vz, b.sx[l], b.sy[l], b.sz[l], dt, fx, fy,
-                       fz, fn, sliding);
-    b.fx[l] = fx;
-    b.fy[l] = fy;
-    b.fz[l] = fz;
-    // torques: arm_i x F = -armI n x F on i, arm_j x (-F) = -armJ n x F on j
-    const double cx = ny * fz - nz * fy, cy = nz * fx - nx * fz, cz = nx * fy - ny * fx;
-    b.tix[l] = -armI * cx; b.tiy[l] = -armI * cy; b.tiz[l] = -armI * cz;
-    b.tjx[l] = -armJ * cx; b.tjy[l] = -armJ * cy; b.tjz[l] = -armJ * cz;
-  }
-}
-
-}  // namespace
 
 std::size_t ParticleSystem::contactRows(std::uint32_t rowBegin, std::uint32_t rowEnd, Eigen::Vector3d* force,
                                         Eigen::Vector3d* torque, std::uint32_t base, double dt) {
@@ -230,7 +141,7 @@ std::size_t ParticleSystem::contactRows(std::uint32_t rowBegin, std::uint32_t ro
   Eigen::Vector3d* spring = m_pairSpring.data();
   PairBatch b;
   auto flush = [&] {
-    evaluateBatch(b, dt);
+    evaluatePairBatch(b, dt);
     for (int l = 0; l < b.count; ++l) {
       const std::uint32_t i = b.first[l] - base, j = b.second[l] - base;
       spring[b.pair[l]] = Eigen::Vector3d(b.sx[l], b.sy[l], b.sz[l]);
@@ -271,7 +182,7 @@ std::size_t ParticleSystem::contactRows(std::uint32_t rowBegin, std::uint32_t ro
       const HertzPairMaterial& pm = pairRow[mat[j]];
       b.young[l] = pm.effectiveYoung; b.shear[l] = pm.effectiveShear; b.beta[l] = pm.beta;
       b.friction[l] = pm.friction; b.shearRoot[l] = pm.shearToNormalStiffnessRoot;
-      if (b.count == kBatch) flush();
+      if (b.count == kPairBatchSize) flush();
     }
   }
   if (b.count > 0) flush();
@@ -337,13 +248,15 @@ void ParticleSystem::computeForces(double dt) {
       }
     }
     m_activeContacts = active;
-    // sum the partial buffers in chunk order
-    for (const RowChunk& chunk : m_chunks) {
-      const long begin = long(chunk.touchBegin), end = long(chunk.touchEnd);
+    // sum the partial buffers in chunk order; split over particles as bodyLoads() and integrate()
+    // are (static schedule over n), so each particle's force stays in one core's cache
+    const long count = long(n);
 #pragma omp parallel for schedule(static) num_threads(threads)
-      for (long p = begin; p < end; ++p) {
-        m_store.force[p] += chunk.force[p - begin];
-        m_store.torque[p] += chunk.torque[p - begin];
+    for (long p = 0; p < count; ++p) {
+      for (const RowChunk& chunk : m_chunks) {
+        if (std::uint32_t(p) < chunk.touchBegin || std::uint32_t(p) >= chunk.touchEnd) continue;
+        m_store.force[p] += chunk.force[p - chunk.touchBegin];
+        m_store.torque[p] += chunk.torque[p - chunk.touchBegin];
       }
     }
   }
@@ -384,16 +297,22 @@ void ParticleSystem::integrate(double dt) {
     w[i] += dt * m_store.inverseInertia[i] * m_store.torque[i];
     // orientation: q <- normalize(q + dt/2 (0, w) q), first order in |w| dt (1e-4 rad per step
     // here), no trigonometry in the hot loop
-    const Eigen::Vector3d h = 0.5 * dt * w[i];
-    const Eigen::Quaterniond& a = q[i];
-    const Eigen::Quaterniond next(a.w() - h.dot(a.vec()), a.x() + h.x() * a.w() + h.y() * a.z() - h.z() * a.y(),
-                                  a.y() + h.y() * a.w() + h.z() * a.x() - h.x() * a.z(),
-                                  a.z() + h.z() * a.w() + h.x() * a.y() - h.y() * a.x());
+    // (plain doubles: Eigen's quaternion temporaries cost a store-forwarding stall per particle)
+    const double hx = 0.5 * dt * w[i].x(), hy = 0.5 * dt * w[i].y(), hz = 0.5 * dt * w[i].z();
+    double* a = q[i].coeffs().data();  // x, y, z, w
+    const double ax = a[0], ay = a[1], az = a[2], aw = a[3];
+    const double nw = aw - (hx * ax + hy * ay + hz * az);
+    const double nx = ax + hx * aw + hy * az - hz * ay;
+    const double ny = ay + hy * aw + hz * ax - hx * az;
+    const double nz = az + hz * aw + hx * ay - hy * ax;
     // renormalise; |next|^2 = 1 + eps with eps ~ (|w| dt / 2)^2, where one Newton step for
     // 1/sqrt, (3 - |next|^2) / 2, is exact to ~eps^2 and needs neither sqrt nor division
-    const double norm2 = next.coeffs().squaredNorm();
+    const double norm2 = nx * nx + ny * ny + nz * nz + nw * nw;
     const double scale = std::abs(norm2 - 1.0) < 1e-7 ? 0.5 * (3.0 - norm2) : 1.0 / std::sqrt(norm2);
-    q[i].coeffs() = next.coeffs() * scale;
+    a[0] = nx * scale;
+    a[1] = ny * scale;
+    a[2] = nz * scale;
+    a[3] = nw * scale;
   }
 }
 

@@ -11,6 +11,7 @@
 #include <omp.h>
 #endif
 
+#include "ice/pair_batch.h"
 #include "ice/particle_system.h"
 #include "tests/test_support.h"
 
@@ -108,4 +109,40 @@ TEST(PairKernel, MatchesSingleContactLawPairByPair) {
 TEST(PairKernel, ThreadChunksMatchSingleContactLaw) {
   // over 8192 listed pairs: the rows are cut into per-thread chunks with partial-sum buffers
   compareWithReference(16, 2, 8000);
+}
+
+// The AVX2 and the generic (SSE2) builds of the batch evaluation perform the same IEEE operations
+// lane by lane, so they must agree bitwise: runs on one machine do not depend on which one the
+// CPU picks.
+TEST(PairKernel, Avx2AndGenericBatchesAgreeBitwise) {
+  if (!cpuHasAvx2()) GTEST_SKIP() << "this CPU has no AVX2";
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int count : {1, 3, 4, 7, kPairBatchSize}) {
+    PairBatch a;
+    a.count = count;
+    for (int l = 0; l < count; ++l) {
+      a.ri[l] = 0.6 + 0.1 * u(rng); a.rj[l] = 0.6 + 0.1 * u(rng);
+      // a touching pair: separation 0.1 % to 0.9 % short of ri + rj, in a random direction
+      const Eigen::Vector3d d = (a.ri[l] + a.rj[l]) * (0.995 + 0.004 * u(rng)) *
+                                Eigen::Vector3d(u(rng), u(rng), u(rng) + 1.5).normalized();
+      a.dx[l] = d.x(); a.dy[l] = d.y(); a.dz[l] = d.z();
+      a.dist2[l] = d.squaredNorm();
+      a.mi[l] = 800 + 100 * u(rng); a.mj[l] = 800 + 100 * u(rng);
+      a.vix[l] = u(rng); a.viy[l] = u(rng); a.viz[l] = u(rng); a.wix[l] = u(rng); a.wiy[l] = u(rng); a.wiz[l] = u(rng);
+      a.vjx[l] = u(rng); a.vjy[l] = u(rng); a.vjz[l] = u(rng); a.wjx[l] = u(rng); a.wjy[l] = u(rng); a.wjz[l] = u(rng);
+      a.sx[l] = 1e-4 * u(rng); a.sy[l] = 1e-4 * u(rng); a.sz[l] = (l % 3 == 0) ? 0.0 : 1e-4 * u(rng);
+      a.young[l] = 2.2e9; a.shear[l] = 0.85e9; a.beta[l] = -0.59; a.friction[l] = 0.3 + 0.2 * u(rng);
+      a.shearRoot[l] = std::sqrt(4.0 * 0.85 / 2.2);
+    }
+    PairBatch b = a;
+    evaluatePairBatchGeneric(a, 5e-5);
+    evaluatePairBatchAvx2(b, 5e-5);
+    for (int l = 0; l < count; ++l) {
+      ASSERT_TRUE(std::isfinite(a.fx[l]) && a.fx[l] != 0.0);
+      EXPECT_EQ(a.fx[l], b.fx[l]); EXPECT_EQ(a.fy[l], b.fy[l]); EXPECT_EQ(a.fz[l], b.fz[l]);
+      EXPECT_EQ(a.tix[l], b.tix[l]); EXPECT_EQ(a.tjz[l], b.tjz[l]);
+      EXPECT_EQ(a.sx[l], b.sx[l]); EXPECT_EQ(a.sy[l], b.sy[l]); EXPECT_EQ(a.sz[l], b.sz[l]);
+    }
+  }
 }

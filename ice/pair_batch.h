@@ -1,0 +1,41 @@
+#pragma once
+// A batch of touching particle pairs for the contact kernel (ParticleSystem::contactRows).
+#include <cstdint>
+
+namespace icebond::ice {
+
+// Touching pairs are collected into a batch and evaluated together, lane by lane (structure of
+// arrays), in three `omp simd` passes over the batch: geometry, Hertz coefficients, forces. Each
+// pass has one or two square roots or divisions per pair on its critical path; running a pass
+// over the whole batch lets those of different pairs overlap (one pair at a time waits ~100
+// cycles on its own chain of roots). Sums then go to the particles one lane at a time, in pair order.
+constexpr int kPairBatchSize = 16;
+struct alignas(64) PairBatch {
+  int count = 0;
+  std::uint32_t pair[kPairBatchSize], first[kPairBatchSize], second[kPairBatchSize];
+  // in: separation x_i - x_j, radii, masses, velocities, spring, pair material
+  double dx[kPairBatchSize], dy[kPairBatchSize], dz[kPairBatchSize], dist2[kPairBatchSize];
+  double ri[kPairBatchSize], rj[kPairBatchSize], mi[kPairBatchSize], mj[kPairBatchSize];
+  double vix[kPairBatchSize], viy[kPairBatchSize], viz[kPairBatchSize], wix[kPairBatchSize], wiy[kPairBatchSize], wiz[kPairBatchSize];
+  double vjx[kPairBatchSize], vjy[kPairBatchSize], vjz[kPairBatchSize], wjx[kPairBatchSize], wjy[kPairBatchSize], wjz[kPairBatchSize];
+  double sx[kPairBatchSize], sy[kPairBatchSize], sz[kPairBatchSize];
+  double young[kPairBatchSize], shear[kPairBatchSize], beta[kPairBatchSize], friction[kPairBatchSize], shearRoot[kPairBatchSize];
+  // between passes
+  double nx[kPairBatchSize], ny[kPairBatchSize], nz[kPairBatchSize], overlap[kPairBatchSize], armI[kPairBatchSize], armJ[kPairBatchSize];
+  double effR[kPairBatchSize], effM[kPairBatchSize];
+  double kn[kPairBatchSize], kt[kPairBatchSize], gammaN[kPairBatchSize], gammaT[kPairBatchSize];
+  // out: force on i, torques on i and j
+  double fx[kPairBatchSize], fy[kPairBatchSize], fz[kPairBatchSize];
+  double tix[kPairBatchSize], tiy[kPairBatchSize], tiz[kPairBatchSize], tjx[kPairBatchSize], tjy[kPairBatchSize], tjz[kPairBatchSize];
+};
+
+// Evaluates lanes [0, count): forces, torques and updated springs. Uses AVX2 (4 lanes per
+// instruction) when the CPU has it, SSE2 (2 lanes) otherwise; both perform the same IEEE
+// operations in the same order (no FMA contraction), so the results are bitwise the same.
+void evaluatePairBatch(PairBatch& batch, double dt);
+// The two builds, for tests; the AVX2 one may only be called when cpuHasAvx2().
+void evaluatePairBatchGeneric(PairBatch& batch, double dt);
+void evaluatePairBatchAvx2(PairBatch& batch, double dt);
+bool cpuHasAvx2();
+
+}  // namespace icebond::ice
