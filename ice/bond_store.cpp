@@ -50,47 +50,24 @@ std::size_t BondStore::add(std::uint32_t i, std::uint32_t j, double length, cons
   twistMoment.push_back(0.0);
   bendMoment.push_back(Eigen::Vector3d::Zero());
   status.push_back(BondStatus::Intact);
-  forceOnSecond.push_back(Eigen::Vector3d::Zero());
-  torqueOnFirst.push_back(Eigen::Vector3d::Zero());
-  torqueOnSecond.push_back(Eigen::Vector3d::Zero());
   sigma.push_back(0.0);
   tau.push_back(0.0);
   failureMode.push_back(0);
   return first.size() - 1;
 }
 
-BondState BondStore::state(std::size_t b) const {
-  BondState s;
-  s.restLength = restLength[b];
-  s.normal = normal[b];
-  s.normalForce = normalForce[b];
-  s.shearForce = shearForce[b];
-  s.twistMoment = twistMoment[b];
-  s.bendMoment = bendMoment[b];
-  return s;
-}
-
-void BondStore::setState(std::size_t b, const BondState& s) {
-  normal[b] = s.normal;
-  normalForce[b] = s.normalForce;
-  shearForce[b] = s.shearForce;
-  twistMoment[b] = s.twistMoment;
-  bendMoment[b] = s.bendMoment;
-}
-
 void BondStore::reserve(std::size_t n) {
   section.reserve(n); stiffness.reserve(n); damping.reserve(n);
   first.reserve(n); second.reserve(n); type.reserve(n); restLength.reserve(n); normal.reserve(n);
   normalForce.reserve(n); shearForce.reserve(n); twistMoment.reserve(n); bendMoment.reserve(n); status.reserve(n);
-  forceOnSecond.reserve(n); torqueOnFirst.reserve(n); torqueOnSecond.reserve(n); sigma.reserve(n); tau.reserve(n);
+  sigma.reserve(n); tau.reserve(n);
   failureMode.reserve(n);
 }
 
 void BondStore::clear() {
   section.clear(); stiffness.clear(); damping.clear();
   first.clear(); second.clear(); type.clear(); restLength.clear(); normal.clear(); normalForce.clear();
-  shearForce.clear(); twistMoment.clear(); bendMoment.clear(); status.clear(); forceOnSecond.clear();
-  torqueOnFirst.clear(); torqueOnSecond.clear(); sigma.clear(); tau.clear(); failureMode.clear();
+  shearForce.clear(); twistMoment.clear(); bendMoment.clear(); status.clear(); sigma.clear(); tau.clear(); failureMode.clear();
 }
 
 }  // namespace icebond::ice

@@ -45,9 +45,6 @@ struct BondStore {
   std::vector<BondStatus> status;           // intact, flagged this step, broken
 
   // --- outputs of the last evaluation (nb) ---
-  std::vector<Eigen::Vector3d> forceOnSecond;  // force on j (i gets minus it) [N]
-  std::vector<Eigen::Vector3d> torqueOnFirst;  // about xi [N m]
-  std::vector<Eigen::Vector3d> torqueOnSecond;  // about xj [N m]
   std::vector<double> sigma;                   // normal stress measure of the criterion [Pa]
   std::vector<double> tau;                     // shear stress measure [Pa]
   std::vector<std::uint8_t> failureMode;       // BondFailureMode of the last evaluation
@@ -62,8 +59,23 @@ struct BondStore {
   std::size_t add(std::uint32_t i, std::uint32_t j, double restLength, const Eigen::Vector3d& normal,
                   std::uint16_t type, double radiusI, double radiusJ, double massI, double massJ, double inertiaI,
                   double inertiaJ);
-  BondState state(std::size_t b) const;
-  void setState(std::size_t b, const BondState& s);
+  BondState state(std::size_t b) const {
+    BondState s;
+    s.restLength = restLength[b];
+    s.normal = normal[b];
+    s.normalForce = normalForce[b];
+    s.shearForce = shearForce[b];
+    s.twistMoment = twistMoment[b];
+    s.bendMoment = bendMoment[b];
+    return s;
+  }
+  void setState(std::size_t b, const BondState& s) {
+    normal[b] = s.normal;
+    normalForce[b] = s.normalForce;
+    shearForce[b] = s.shearForce;
+    twistMoment[b] = s.twistMoment;
+    bendMoment[b] = s.bendMoment;
+  }
   void reserve(std::size_t n);
   void clear();
 };

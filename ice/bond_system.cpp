@@ -12,7 +12,7 @@ namespace icebond::ice {
 namespace {
 // Below this many intact bonds the loops run on one thread: a parallel region costs more than the
 // work (and on an oversubscribed machine, much more).
-constexpr long kParallelBonds = 4096;
+constexpr std::size_t kParallelBonds = 4096;
 }  // namespace
 
 BondSystem::BondSystem(BondSystemConfig config) : m_config(std::move(config)) {
@@ -33,47 +33,21 @@ std::size_t BondSystem::addBond(ParticleSystem& system, std::uint32_t i, std::ui
   if (system.exclusions().particleCount() < store.size()) system.exclusions().resize(store.size());
   system.exclusions().add(i, j);
   m_active.push_back(std::uint32_t(b));
-  m_indexDirty = true;
+  m_chunksDirty = true;
   return b;
 }
 
-void BondSystem::rebuildIndex(std::size_t n) {
-  m_bondStart.assign(n + 1, 0);
-  for (std::uint32_t b : m_active) {
-    ++m_bondStart[m_bonds.first[b] + 1];
-    ++m_bondStart[m_bonds.second[b] + 1];
-  }
-  for (std::size_t p = 0; p < n; ++p) m_bondStart[p + 1] += m_bondStart[p];
-  m_bondOf.resize(m_bondStart[n]);
-  m_bondSide.resize(m_bondStart[n]);
-  // m_active is ascending, so each particle's list comes out ascending by bond index
-  m_fill.assign(m_bondStart.begin(), m_bondStart.end() - 1);
-  auto& fill = m_fill;
-  for (std::uint32_t b : m_active) {
-    const std::uint32_t i = m_bonds.first[b], j = m_bonds.second[b];
-    m_bondOf[fill[i]] = b;
-    m_bondSide[fill[i]++] = 0;
-    m_bondOf[fill[j]] = b;
-    m_bondSide[fill[j]++] = 1;
-  }
-  m_indexDirty = false;
-}
-
-void BondSystem::addForces(ParticleSystem& system, double dt) {
-  auto& st = system.store();
-  const std::size_t n = st.size();
-  if (m_indexDirty || m_bondStart.size() != n + 1) rebuildIndex(n);
+std::size_t BondSystem::evaluateBonds(ParticleSystem& system, std::uint32_t activeBegin, std::uint32_t activeEnd,
+                                      Eigen::Vector3d* force, Eigen::Vector3d* torque, std::uint32_t base,
+                                      double dt) {
+  const auto& st = system.store();
   const PeriodicBox& box = system.config().periodic;
   BondStore& B = m_bonds;
-  const long na = long(m_active.size());
   const bool breakable = m_config.breakable;
   const BeamStressCriterion* beam = m_beam;
   const BondFailureCriterion* criterion = m_criterion.get();
-
-  // pass 1: every intact bond, state and loads into the bond arrays
   std::size_t flagged = 0;
-#pragma omp parallel for schedule(static) reduction(+ : flagged) if (na >= kParallelBonds)
-  for (long a = 0; a < na; ++a) {
+  for (std::uint32_t a = activeBegin; a < activeEnd; ++a) {
     const std::uint32_t b = m_active[a];
     const std::uint32_t i = B.first[b], j = B.second[b];
     const BondType& t = B.types[B.type[b]];
@@ -88,11 +62,11 @@ void BondSystem::addForces(ParticleSystem& system, double dt) {
     const BondSection& sec = B.section[b];
     const BondUpdate u = advanceParallelBond(B.state(b), k, B.stiffness[b], dt);
     B.setState(b, u.state);
-    const BondDamping& damp = B.damping[b];
-    const BondLoads loads = parallelBondLoads(u, damp);
-    B.forceOnSecond[b] = loads.forceOnJ;
-    B.torqueOnFirst[b] = loads.torqueOnI;
-    B.torqueOnSecond[b] = loads.torqueOnJ;
+    const BondLoads loads = parallelBondLoads(u, B.damping[b]);
+    force[i - base] -= loads.forceOnJ;
+    force[j - base] += loads.forceOnJ;
+    torque[i - base] += loads.torqueOnI;
+    torque[j - base] += loads.torqueOnJ;
     const BondLoadMeasure m{u.state.normalForce,     u.state.shearForce.norm(), std::abs(u.state.twistMoment),
                             u.state.bendMoment.norm(), sec,                       t.tensileStrength,
                             t.shearStrength};
@@ -105,29 +79,32 @@ void BondSystem::addForces(ParticleSystem& system, double dt) {
       ++flagged;
     }
   }
-  m_flagged = flagged;
-  m_updates += std::uint64_t(na);
+  return flagged;
+}
 
-  // pass 2: gather per particle in bond-index order
-  const long np = long(n);
-#pragma omp parallel for schedule(static) if (np >= kParallelBonds / 4)
-  for (long p = 0; p < np; ++p) {
-    const std::uint32_t begin = m_bondStart[p], end = m_bondStart[p + 1];
-    if (begin == end) continue;
-    Eigen::Vector3d f = Eigen::Vector3d::Zero(), tq = Eigen::Vector3d::Zero();
-    for (std::uint32_t c = begin; c < end; ++c) {
-      const std::uint32_t b = m_bondOf[c];
-      if (m_bondSide[c] == 0) {
-        f -= B.forceOnSecond[b];
-        tq += B.torqueOnFirst[b];
-      } else {
-        f += B.forceOnSecond[b];
-        tq += B.torqueOnSecond[b];
-      }
+void BondSystem::addForces(ParticleSystem& system, double dt) {
+  auto& st = system.store();
+  const std::uint32_t na = std::uint32_t(m_active.size());
+  const int threads = threadsFor(na, kParallelBonds);
+  if (threads <= 1) {
+    m_flagged = evaluateBonds(system, 0, na, st.force.data(), st.torque.data(), 0, dt);
+  } else {
+    if (m_chunksDirty || m_chunks.chunkCount() != threads) {
+      m_chunks.partition(
+          na, threads, [](std::uint32_t a) { return a; },
+          [&](std::uint32_t a, std::uint32_t& lo, std::uint32_t& hi) {
+            lo = std::min(lo, m_bonds.first[m_active[a]]);
+            hi = std::max(hi, m_bonds.second[m_active[a]] + 1);
+          });
+      m_chunksDirty = false;
     }
-    st.force[p] += f;
-    st.torque[p] += tq;
+    m_flagged = m_chunks.run(st.force, st.torque,
+                             [&](std::uint32_t begin, std::uint32_t end, Eigen::Vector3d* force,
+                                 Eigen::Vector3d* torque, std::uint32_t base) {
+                               return evaluateBonds(system, begin, end, force, torque, base, dt);
+                             });
   }
+  m_updates += std::uint64_t(na);
 }
 
 void BondSystem::recordBreak(ParticleSystem& system, std::uint32_t b, double time, BondFailureMode mode) {
@@ -144,12 +121,9 @@ void BondSystem::recordBreak(ParticleSystem& system, std::uint32_t b, double tim
   e.tau = m_bonds.tau[b];
   m_events.push_back(e);
   m_bonds.status[b] = BondStatus::Broken;
-  m_bonds.forceOnSecond[b].setZero();
-  m_bonds.torqueOnFirst[b].setZero();
-  m_bonds.torqueOnSecond[b].setZero();
   system.exclusions().remove(i, j);  // contact takes the pair over at the next neighbour build
   ++m_brokenCount;
-  m_indexDirty = true;
+  m_chunksDirty = true;
 }
 
 void BondSystem::breakBond(ParticleSystem& system, std::size_t b, double time) {
@@ -163,6 +137,7 @@ void BondSystem::breakBond(ParticleSystem& system, std::size_t b, double time) {
   for (std::size_t a = 0; a < m_active.size(); ++a)
     if (m_active[a] != b) m_active[w++] = m_active[a];
   m_active.resize(w);
+  m_chunksDirty = true;
 }
 
 void BondSystem::commit(ParticleSystem& system, double time) {
@@ -177,6 +152,7 @@ void BondSystem::commit(ParticleSystem& system, double time) {
   }
   m_active.resize(w);
   m_flagged = 0;
+  m_chunksDirty = true;
 }
 
 void BondSystem::intactBondsPerParticle(std::size_t particleCount, std::vector<double>& out) const {

@@ -1,8 +1,8 @@
 #pragma once
 // BondSystem: the parallel bonds of a particle system as a ParticleInteraction (DESIGN.md sections
-// 3 and 4). Each step (phase 4) it evaluates every intact bond in parallel into the bond arrays,
-// flags bonds whose stress test fails, then gathers forces and torques per particle over a CSR of the
-// particle's bonds in fixed order (deterministic for any thread count). In commit (phase 9) it breaks
+// 3 and 4). Each step (phase 4) it evaluates every intact bond, adds its loads to both particles
+// (ChunkedForceSum: deterministic for a given thread count) and flags bonds whose stress test
+// fails. In commit (phase 9) it breaks
 // the flagged bonds for good, records a break event, and removes the pair from the contact
 // exclusions, so the next neighbour build hands the pair to Hertz–Mindlin contact.
 #include <Eigen/Core>
@@ -12,6 +12,7 @@
 
 #include "ice/bond_failure.h"
 #include "ice/bond_store.h"
+#include "ice/chunked_force_sum.h"
 #include "ice/particle_interaction.h"
 
 namespace icebond::ice {
@@ -70,7 +71,10 @@ class BondSystem : public ParticleInteraction {
   double elasticEnergy(const ParticleSystem& system) const;
 
  private:
-  void rebuildIndex(std::size_t particleCount);
+  // Bonds m_active[activeBegin, activeEnd): state, flags, and loads added to force/torque[p - base].
+  // Returns the number of bonds flagged.
+  std::size_t evaluateBonds(ParticleSystem& system, std::uint32_t activeBegin, std::uint32_t activeEnd,
+                            Eigen::Vector3d* force, Eigen::Vector3d* torque, std::uint32_t base, double dt);
   void recordBreak(ParticleSystem& system, std::uint32_t b, double time, BondFailureMode mode);
 
   BondSystemConfig m_config;
@@ -78,12 +82,8 @@ class BondSystem : public ParticleInteraction {
   const BeamStressCriterion* m_beam = nullptr;  // m_criterion when it is the default (inlined)
   BondStore m_bonds;
   std::vector<std::uint32_t> m_active;  // intact bond indices, ascending
-  // CSR of intact bonds per particle: m_bondOf[m_bondStart[p] .. m_bondStart[p+1]) are bond indices,
-  // ascending, with m_bondSide = 0 where p is the first particle, 1 where it is the second.
-  std::vector<std::uint32_t> m_bondStart, m_bondOf;
-  std::vector<std::uint8_t> m_bondSide;
-  std::vector<std::uint32_t> m_fill;  // scratch of rebuildIndex
-  bool m_indexDirty = true;
+  ChunkedForceSum m_chunks;  // several threads: chunks of m_active and their partial sums
+  bool m_chunksDirty = true;
   std::size_t m_flagged = 0;
   std::size_t m_brokenCount = 0;
   std::uint64_t m_updates = 0;

@@ -104,21 +104,57 @@ struct BondLoads {
   Eigen::Vector3d torqueOnJ = Eigen::Vector3d::Zero();  // [N m]
 };
 
-// Rotates v by the rotation vector phi (angle |phi| about phi / |phi|), Rodrigues' formula.
+// Rodrigues' formula for the rotation by the rotation vector phi (angle a = |phi| about phi / a):
+//   R v = c v + s (phi x v) + t phi (phi . v),  c = cos a,  s = sin(a) / a,  t = (1 - cos a) / a^2.
+// Bonds turn by |w| dt ~ 1e-4 rad a step: below a = 1e-3 the series of c, s and t to a^6 are exact
+// to 1e-22 and need neither sqrt nor sine and cosine.
+struct RotationCoefficients {
+  double c = 1.0, s = 1.0, t = 0.5;
+};
+inline RotationCoefficients rotationCoefficients(double angle2) {
+  RotationCoefficients r;
+  if (angle2 < 1e-6) {
+    const double half = 1.0 - angle2 / 12.0 * (1.0 - angle2 / 30.0);  // 2 (1 - cos a) / a^2
+    r.c = 1.0 - 0.5 * angle2 * half;
+    r.s = 1.0 - angle2 / 6.0 * (1.0 - angle2 / 20.0 * (1.0 - angle2 / 42.0));
+    r.t = 0.5 * half;
+  } else {
+    const double a = std::sqrt(angle2);
+    r.c = std::cos(a);
+    r.s = std::sin(a) / a;
+    r.t = (1.0 - r.c) / angle2;
+  }
+  return r;
+}
+inline Eigen::Vector3d rotate(const Eigen::Vector3d& v, const Eigen::Vector3d& phi, const RotationCoefficients& r) {
+  return r.c * v + r.s * phi.cross(v) + (r.t * phi.dot(v)) * phi;
+}
 inline Eigen::Vector3d rotateByVector(const Eigen::Vector3d& v, const Eigen::Vector3d& phi) {
-  const double angle = phi.norm();
-  if (angle == 0.0) return v;
-  const Eigen::Vector3d k = phi / angle;
-  const double c = std::cos(angle), s = std::sin(angle);
-  return v * c + k.cross(v) * s + k * (k.dot(v) * (1.0 - c));
+  return rotate(v, phi, rotationCoefficients(phi.squaredNorm()));
 }
 
-// Rotates v by the smallest rotation taking unit a onto unit b (a . b > -1).
+// The smallest rotation taking unit a onto unit b (a . b > -1): v + k x v + k x (k x v) / (1 + a.b)
+// with k = a x b; prepared once for several vectors.
+struct RotationOnto {
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();  // a x b = sin(theta) k
+  double inverseOnePlusCos = 1.0;                  // 1 / (1 + cos theta)
+  bool degenerate = false;                         // a = -b: no unique rotation; vectors are kept
+};
+inline RotationOnto rotationOnto(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  RotationOnto r;
+  r.axis = a.cross(b);
+  const double c = a.dot(b);
+  r.degenerate = c <= -1.0 + 1e-12;  // a flip within one step (never in practice)
+  r.inverseOnePlusCos = r.degenerate ? 0.0 : 1.0 / (1.0 + c);
+  return r;
+}
+inline Eigen::Vector3d rotate(const Eigen::Vector3d& v, const RotationOnto& r) {
+  if (r.degenerate) return v;
+  const Eigen::Vector3d kv = r.axis.cross(v);
+  return v + kv + r.axis.cross(kv) * r.inverseOnePlusCos;
+}
 inline Eigen::Vector3d rotateOnto(const Eigen::Vector3d& v, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d axis = a.cross(b);  // sin(theta) k
-  const double c = a.dot(b);                // cos(theta)
-  if (c <= -1.0 + 1e-12) return v;          // degenerate flip (never in practice); keep v
-  return v + axis.cross(v) + axis.cross(axis.cross(v)) / (1.0 + c);
+  return rotate(v, rotationOnto(a, b));
 }
 
 // Advances the bond over one step dt: rotates the stored shear force and bending moment with the bond,
@@ -132,7 +168,7 @@ struct BondUpdate {
   Eigen::Vector3d relativeAngularVelocity = Eigen::Vector3d::Zero();  // wj - wi [rad/s]
 };
 
-inline BondUpdate advanceParallelBond(const BondState& old, const BondKinematics& k, const BondStiffness& stiff,
+[[gnu::always_inline]] inline BondUpdate advanceParallelBond(const BondState& old, const BondKinematics& k, const BondStiffness& stiff,
                                       double dt) {
   BondUpdate u;
   BondState& s = u.state;
@@ -143,20 +179,11 @@ inline BondUpdate advanceParallelBond(const BondState& old, const BondKinematics
   // rotate stored vectors with the bond: mean spin (one sincos for all three), then the residual
   // tilt onto the new normal
   const Eigen::Vector3d spin = 0.5 * (k.angularVelocityI + k.angularVelocityJ) * dt;
-  const double angle = spin.norm();
-  Eigen::Vector3d oldNormal = old.normal, fs = old.shearForce, mb = old.bendMoment;
-  if (angle > 0.0) {
-    const Eigen::Vector3d axis = spin / angle;
-    const double c = std::cos(angle), sn = std::sin(angle);
-    auto rotate = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d {
-      return v * c + axis.cross(v) * sn + axis * (axis.dot(v) * (1.0 - c));
-    };
-    oldNormal = rotate(oldNormal);
-    fs = rotate(fs);
-    mb = rotate(mb);
-  }
-  fs = rotateOnto(fs, oldNormal, n);
-  mb = rotateOnto(mb, oldNormal, n);
+  const RotationCoefficients bySpin = rotationCoefficients(spin.squaredNorm());
+  const Eigen::Vector3d oldNormal = rotate(old.normal, spin, bySpin);
+  const RotationOnto tilt = rotationOnto(oldNormal, n);
+  Eigen::Vector3d fs = rotate(rotate(old.shearForce, spin, bySpin), tilt);
+  Eigen::Vector3d mb = rotate(rotate(old.bendMoment, spin, bySpin), tilt);
   fs -= fs.dot(n) * n;  // remove round-off out of the plane
   mb -= mb.dot(n) * n;
 
@@ -180,7 +207,7 @@ inline BondUpdate advanceParallelBond(const BondState& old, const BondKinematics
 }
 
 // Loads on the particles from the bond state plus viscous damping on the current rates.
-inline BondLoads parallelBondLoads(const BondUpdate& u, const BondDamping& c) {
+[[gnu::always_inline]] inline BondLoads parallelBondLoads(const BondUpdate& u, const BondDamping& c) {
   const BondState& s = u.state;
   const Eigen::Vector3d& n = s.normal;
   const double vn = u.relativeVelocity.dot(n);

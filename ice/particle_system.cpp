@@ -6,12 +6,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ice/chunked_force_sum.h"
 #include "ice/pair_batch.h"
 #include "ice/validation.h"
 
-#ifdef ICEBOND_HAVE_OPENMP
-#include <omp.h>
-#endif
 
 namespace icebond::ice {
 
@@ -189,30 +187,6 @@ std::size_t ParticleSystem::contactRows(std::uint32_t rowBegin, std::uint32_t ro
   return active;
 }
 
-void ParticleSystem::partitionRows(int threads) {
-  const auto& rowStart = m_neighbors.rowStart();
-  const auto& partner = m_neighbors.partner();
-  const std::uint32_t n = std::uint32_t(m_store.size());
-  const double pairs = double(m_neighbors.pairCount());
-  m_chunks.resize(std::size_t(threads));
-  std::uint32_t row = 0;
-  for (int c = 0; c < threads; ++c) {
-    RowChunk& chunk = m_chunks[std::size_t(c)];
-    chunk.rowBegin = row;
-    const double target = pairs * double(c + 1) / double(threads);
-    while (row < n && (c == threads - 1 || double(rowStart[row + 1]) <= target)) ++row;
-    chunk.rowEnd = row;
-    std::uint32_t touchEnd = chunk.rowEnd;
-    for (std::uint32_t k = rowStart[chunk.rowBegin]; k < rowStart[chunk.rowEnd]; ++k)
-      touchEnd = std::max(touchEnd, partner[k] + 1);  // partners are > their row
-    chunk.touchBegin = chunk.rowBegin;
-    chunk.touchEnd = touchEnd;
-    chunk.force.resize(touchEnd - chunk.touchBegin);
-    chunk.torque.resize(touchEnd - chunk.touchBegin);
-  }
-  m_chunksForBuild = m_neighbors.buildCount();
-}
-
 void ParticleSystem::computeForces(double dt) {
   if (!m_prepared) prepare();
   if (m_exclusions.particleCount() != m_store.size()) m_exclusions.resize(m_store.size());
@@ -223,42 +197,26 @@ void ParticleSystem::computeForces(double dt) {
   bodyLoads();
 
   const std::uint32_t n = std::uint32_t(m_store.size());
-  int threads = 1;
-#ifdef ICEBOND_HAVE_OPENMP
-  if (m_neighbors.pairCount() > 8192) threads = omp_get_max_threads();
-#endif
+  const int threads = threadsFor(m_neighbors.pairCount(), 8192);
   if (threads <= 1) {
     m_activeContacts = contactRows(0, n, m_store.force.data(), m_store.torque.data(), 0, dt);
   } else {
-    if (int(m_chunks.size()) != threads || m_chunksForBuild != m_neighbors.buildCount()) partitionRows(threads);
-    std::size_t active = 0;
-#pragma omp parallel num_threads(threads) reduction(+ : active)
-    {
-#ifdef ICEBOND_HAVE_OPENMP
-      const int self = omp_get_thread_num(), team = omp_get_num_threads();
-#else
-      const int self = 0, team = 1;
-#endif
-      for (int c = self; c < threads; c += team) {  // a smaller team than asked still covers every chunk
-        RowChunk& chunk = m_chunks[std::size_t(c)];
-        std::fill(chunk.force.begin(), chunk.force.end(), Eigen::Vector3d::Zero());
-        std::fill(chunk.torque.begin(), chunk.torque.end(), Eigen::Vector3d::Zero());
-        active += contactRows(chunk.rowBegin, chunk.rowEnd, chunk.force.data(), chunk.torque.data(),
-                              chunk.touchBegin, dt);
-      }
+    if (m_chunks.chunkCount() != threads || m_chunksForBuild != m_neighbors.buildCount()) {
+      const auto& rowStart = m_neighbors.rowStart();
+      const auto& partner = m_neighbors.partner();
+      m_chunks.partition(
+          n, threads, [&](std::uint32_t row) { return rowStart[row]; },
+          [&](std::uint32_t row, std::uint32_t& lo, std::uint32_t& hi) {
+            lo = std::min(lo, row);
+            hi = std::max(hi, row + 1);
+            for (std::uint32_t k = rowStart[row]; k < rowStart[row + 1]; ++k) hi = std::max(hi, partner[k] + 1);
+          });
+      m_chunksForBuild = m_neighbors.buildCount();
     }
-    m_activeContacts = active;
-    // sum the partial buffers in chunk order; split over particles as bodyLoads() and integrate()
-    // are (static schedule over n), so each particle's force stays in one core's cache
-    const long count = long(n);
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (long p = 0; p < count; ++p) {
-      for (const RowChunk& chunk : m_chunks) {
-        if (std::uint32_t(p) < chunk.touchBegin || std::uint32_t(p) >= chunk.touchEnd) continue;
-        m_store.force[p] += chunk.force[p - chunk.touchBegin];
-        m_store.torque[p] += chunk.torque[p - chunk.touchBegin];
-      }
-    }
+    m_activeContacts = m_chunks.run(
+        m_store.force, m_store.torque,
+        [&](std::uint32_t rowBegin, std::uint32_t rowEnd, Eigen::Vector3d* force, Eigen::Vector3d* torque,
+            std::uint32_t base) { return contactRows(rowBegin, rowEnd, force, torque, base, dt); });
   }
   for (auto& model : m_interactions) model->addForces(*this, dt);
 }

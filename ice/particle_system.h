@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "ice/chunked_force_sum.h"
 #include "ice/hertz_mindlin.h"
 #include "ice/material.h"
 #include "ice/neighbor_list.h"
@@ -111,20 +112,10 @@ class ParticleSystem {
   // Returns the number of touching pairs.
   std::size_t contactRows(std::uint32_t rowBegin, std::uint32_t rowEnd, Eigen::Vector3d* force,
                           Eigen::Vector3d* torque, std::uint32_t base, double dt);
-  // Several threads: contiguous row chunks with equal pair counts, each adding into its own buffer
-  // over the particle range it touches; the buffers are summed in chunk order afterwards, so the
-  // result is the same for a given thread count.
-  void partitionRows(int threads);
-
   // per pair (neighbour-list order)
   std::vector<Eigen::Vector3d> m_pairSpring;   // tangential spring [m]
   std::vector<Eigen::Vector3d> m_springScratch;
-  struct RowChunk {
-    std::uint32_t rowBegin = 0, rowEnd = 0;      // rows (first particles) of the chunk
-    std::uint32_t touchBegin = 0, touchEnd = 0;  // particle range its pairs write to
-    std::vector<Eigen::Vector3d> force, torque;  // (touchEnd - touchBegin) partial sums
-  };
-  std::vector<RowChunk> m_chunks;
+  ChunkedForceSum m_chunks;  // several threads: row chunks and their partial sums
   std::uint64_t m_chunksForBuild = ~0ull;  // neighbour build the chunks were cut for
   std::size_t m_activeContacts = 0;
   bool m_forceRebuild = false;

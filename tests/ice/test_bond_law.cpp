@@ -244,3 +244,18 @@ TEST(BondFailure, BadStrengthIsRejectedWithItsName) {
     EXPECT_NE(std::string(e.what()).find("-1"), std::string::npos) << e.what();
   }
 }
+
+// The rotation of stored bond vectors: series below 1e-3 rad, sine and cosine above; both must be
+// Eigen's AngleAxis rotation to round-off, on either side of the switch.
+TEST(BondLaw, RotationByVectorMatchesAngleAxisOnBothSidesOfTheSeries) {
+  const Eigen::Vector3d v(0.3, -1.2, 0.7), axis = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  for (double angle : {0.0, 1e-9, 1e-5, 9.99e-4, 1.001e-3, 0.1, 2.5}) {
+    const Eigen::Vector3d expected = Eigen::AngleAxisd(angle, axis) * v;
+    const Eigen::Vector3d got = rotateByVector(v, angle * axis);
+    EXPECT_LT((got - expected).norm(), 4e-16 * v.norm()) << "angle " << angle;
+  }
+  // and the smallest rotation onto a new normal takes the old normal exactly there
+  const Eigen::Vector3d a = Eigen::Vector3d(1.0, 0.1, 0.0).normalized(), b = Eigen::Vector3d(0.9, 0.2, 0.1).normalized();
+  EXPECT_LT((rotateOnto(a, a, b) - b).norm(), 1e-15);
+  EXPECT_NEAR(rotateOnto(v, a, b).norm(), v.norm(), 1e-15);
+}

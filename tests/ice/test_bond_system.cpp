@@ -190,8 +190,16 @@ TEST(BondSystem, BrokenPairIsAHertzMindlinContactWithoutAttraction) {
   EXPECT_GE(st.force[1].x(), 0.0);
 }
 
-TEST(BondSystem, SameResultForOneAndTwoThreads) {
+// Over 4096 bonds the bond loop runs on every thread, with per-thread partial sums
+// (ChunkedForceSum): two runs with 2 threads are bitwise equal, and 1 and 2 threads agree to
+// round-off, with the same bonds broken.
+TEST(BondSystem, RepeatableForAThreadCountAndRoundOffAcrossThreadCounts) {
 #ifdef ICEBOND_HAVE_OPENMP
+  struct Result {
+    std::uint64_t hash;
+    std::size_t broken, bonds;
+    std::vector<Eigen::Vector3d> position;
+  };
   auto run = [](int threads) {
     omp_set_num_threads(threads);
     ParticleSystemConfig cfg;
@@ -199,24 +207,31 @@ TEST(BondSystem, SameResultForOneAndTwoThreads) {
     ParticleSystem ps(cfg);
     auto bonds = std::make_shared<BondSystem>();
     IceSheetSpec spec;
-    spec.perRow = 8;
-    spec.rows = 4;
+    spec.perRow = 40;
+    spec.rows = 24;
     spec.bond.tensileStrength = 0.05e6;  // weak: some bonds break under the initial imbalance
     spec.bond.dampingRatio = 0.1;
     buildIceSheet(ps, *bonds, spec);
     ps.addInteraction(bonds);
-    ps.store().velocity[0] = Eigen::Vector3d(0, 0, -2.0);
-    for (int s = 0; s < 400; ++s) {
+    for (std::size_t i = 0; i < ps.store().size(); i += 97) ps.store().velocity[i] = Eigen::Vector3d(0, 0, -2.0);
+    const std::size_t made = bonds->intactCount();
+    for (int s = 0; s < 150; ++s) {
       ps.computeForces(5e-5);
       ps.integrate(5e-5);
       ps.commit((s + 1) * 5e-5);
     }
-    return std::make_pair(ps.stateHash(), bonds->brokenCount());
+    return Result{ps.stateHash(), bonds->brokenCount(), made, ps.store().position};
   };
-  const auto one = run(1), two = run(2);
+  const Result one = run(1), two = run(2), twoAgain = run(2);
   omp_set_num_threads(omp_get_num_procs());
-  EXPECT_EQ(one.first, two.first);
-  EXPECT_EQ(one.second, two.second);
+  ASSERT_GT(one.bonds, 4096u) << "the sheet must be large enough for the parallel bond loop";
+  EXPECT_GT(one.broken, 0u) << "the case must break bonds";
+  EXPECT_EQ(two.hash, twoAgain.hash);
+  EXPECT_EQ(one.broken, two.broken);
+  double dx = 0.0;
+  for (std::size_t i = 0; i < one.position.size(); ++i) dx = std::max(dx, (one.position[i] - two.position[i]).norm());
+  EXPECT_LT(dx, 1e-10) << "1 and 2 threads differ only by the summation order";
+  RecordProperty("max_position_difference_m", std::to_string(dx));
 #else
   GTEST_SKIP() << "built without OpenMP";
 #endif
