@@ -4,6 +4,7 @@
 #include <limits>
 #include <string>
 
+#include "ice/bond_batch.h"
 #include "ice/particle_system.h"
 #include "ice/validation.h"
 
@@ -41,35 +42,23 @@ std::size_t BondSystem::evaluateBonds(ParticleSystem& system, std::uint32_t acti
                                       Eigen::Vector3d* force, Eigen::Vector3d* torque, std::uint32_t base,
                                       double dt) {
   const auto& st = system.store();
-  const PeriodicBox& box = system.config().periodic;
+  const PeriodicBox box = system.config().periodic;  // a local copy: force stores cannot alias it
   BondStore& B = m_bonds;
   const bool breakable = m_config.breakable;
   const BeamStressCriterion* beam = m_beam;
   const BondFailureCriterion* criterion = m_criterion.get();
   std::size_t flagged = 0;
-  for (std::uint32_t a = activeBegin; a < activeEnd; ++a) {
-    const std::uint32_t b = m_active[a];
-    const std::uint32_t i = B.first[b], j = B.second[b];
+  // stress test, flag, and loads onto both particles, for bond b with its new state in B
+  auto finish = [&](std::uint32_t b, double shearMagnitude, double bendMagnitude, const Eigen::Vector3d& forceOnJ,
+                    const Eigen::Vector3d& torqueOnI, const Eigen::Vector3d& torqueOnJ) {
+    const std::uint32_t i = B.first[b] - base, j = B.second[b] - base;
+    force[i] -= forceOnJ;
+    force[j] += forceOnJ;
+    torque[i] += torqueOnI;
+    torque[j] += torqueOnJ;
     const BondType& t = B.types[B.type[b]];
-    BondKinematics k;
-    k.separation = box.minimumImage(st.position[j] - st.position[i]);
-    k.radiusI = st.radius[i];
-    k.radiusJ = st.radius[j];
-    k.velocityI = st.velocity[i];
-    k.velocityJ = st.velocity[j];
-    k.angularVelocityI = st.angularVelocity[i];
-    k.angularVelocityJ = st.angularVelocity[j];
-    const BondSection& sec = B.section[b];
-    const BondUpdate u = advanceParallelBond(B.state(b), k, B.stiffness[b], dt);
-    B.setState(b, u.state);
-    const BondLoads loads = parallelBondLoads(u, B.damping[b]);
-    force[i - base] -= loads.forceOnJ;
-    force[j - base] += loads.forceOnJ;
-    torque[i - base] += loads.torqueOnI;
-    torque[j - base] += loads.torqueOnJ;
-    const BondLoadMeasure m{u.state.normalForce,     u.state.shearForce.norm(), std::abs(u.state.twistMoment),
-                            u.state.bendMoment.norm(), sec,                       t.tensileStrength,
-                            t.shearStrength};
+    const BondLoadMeasure m{B.normalForce[b], shearMagnitude, std::abs(B.twistMoment[b]), bendMagnitude,
+                            B.section[b],     t.tensileStrength, t.shearStrength};
     const BondAssessment as = beam ? beam->assess(m) : criterion->assess(m);
     B.sigma[b] = as.sigma;
     B.tau[b] = as.tau;
@@ -78,7 +67,71 @@ std::size_t BondSystem::evaluateBonds(ParticleSystem& system, std::uint32_t acti
       B.status[b] = BondStatus::Flagged;
       ++flagged;
     }
+  };
+  // the scalar law, for bonds that turned too far in one step for the batch's series
+  auto scalarBond = [&](std::uint32_t b) {
+    const std::uint32_t i = B.first[b], j = B.second[b];
+    BondKinematics k;
+    k.separation = box.minimumImage(st.position[j] - st.position[i]);
+    k.radiusI = st.radius[i];
+    k.radiusJ = st.radius[j];
+    k.velocityI = st.velocity[i];
+    k.velocityJ = st.velocity[j];
+    k.angularVelocityI = st.angularVelocity[i];
+    k.angularVelocityJ = st.angularVelocity[j];
+    const BondUpdate u = advanceParallelBond(B.state(b), k, B.stiffness[b], dt);
+    B.setState(b, u.state);
+    const BondLoads loads = parallelBondLoads(u, B.damping[b]);
+    finish(b, u.state.shearForce.norm(), u.state.bendMoment.norm(), loads.forceOnJ, loads.torqueOnI, loads.torqueOnJ);
+  };
+  BondBatch batch;  // on the stack: one per thread
+  auto flush = [&] {
+    evaluateBondBatch(batch, dt);
+    for (int l = 0; l < batch.count; ++l) {
+      const std::uint32_t b = batch.bond[l];
+      if (batch.needsScalar[l] != 0.0) {
+        scalarBond(b);
+        continue;
+      }
+      B.normal[b] = Eigen::Vector3d(batch.nx[l], batch.ny[l], batch.nz[l]);
+      B.normalForce[b] = batch.normalForce[l];
+      B.shearForce[b] = Eigen::Vector3d(batch.fsx[l], batch.fsy[l], batch.fsz[l]);
+      B.twistMoment[b] = batch.twist[l];
+      B.bendMoment[b] = Eigen::Vector3d(batch.mbx[l], batch.mby[l], batch.mbz[l]);
+      finish(b, batch.shearMagnitude[l], batch.bendMagnitude[l], Eigen::Vector3d(batch.fjx[l], batch.fjy[l], batch.fjz[l]),
+             Eigen::Vector3d(batch.tix[l], batch.tiy[l], batch.tiz[l]),
+             Eigen::Vector3d(batch.tjx[l], batch.tjy[l], batch.tjz[l]));
+    }
+    batch.count = 0;
+  };
+  batch.count = 0;
+  for (std::uint32_t a = activeBegin; a < activeEnd; ++a) {
+    const std::uint32_t b = m_active[a];
+    const std::uint32_t i = B.first[b], j = B.second[b];
+    const int l = batch.count++;
+    batch.bond[l] = b;
+    const Eigen::Vector3d sep = box.minimumImage(st.position[j] - st.position[i]);
+    batch.sx[l] = sep.x(); batch.sy[l] = sep.y(); batch.sz[l] = sep.z();
+    batch.ri[l] = st.radius[i]; batch.rj[l] = st.radius[j];
+    const Eigen::Vector3d &vi = st.velocity[i], &vj = st.velocity[j];
+    const Eigen::Vector3d &wi = st.angularVelocity[i], &wj = st.angularVelocity[j];
+    batch.vix[l] = vi.x(); batch.viy[l] = vi.y(); batch.viz[l] = vi.z();
+    batch.vjx[l] = vj.x(); batch.vjy[l] = vj.y(); batch.vjz[l] = vj.z();
+    batch.wix[l] = wi.x(); batch.wiy[l] = wi.y(); batch.wiz[l] = wi.z();
+    batch.wjx[l] = wj.x(); batch.wjy[l] = wj.y(); batch.wjz[l] = wj.z();
+    batch.restLength[l] = B.restLength[b];
+    const Eigen::Vector3d &n = B.normal[b], &fs = B.shearForce[b], &mb = B.bendMoment[b];
+    batch.nx[l] = n.x(); batch.ny[l] = n.y(); batch.nz[l] = n.z();
+    batch.fsx[l] = fs.x(); batch.fsy[l] = fs.y(); batch.fsz[l] = fs.z();
+    batch.mbx[l] = mb.x(); batch.mby[l] = mb.y(); batch.mbz[l] = mb.z();
+    batch.twist[l] = B.twistMoment[b];
+    const BondStiffness& k = B.stiffness[b];
+    batch.kNormal[l] = k.normal; batch.kShear[l] = k.shear; batch.kTwist[l] = k.twist; batch.kBend[l] = k.bend;
+    const BondDamping& c = B.damping[b];
+    batch.cNormal[l] = c.normal; batch.cShear[l] = c.shear; batch.cTwist[l] = c.twist; batch.cBend[l] = c.bend;
+    if (batch.count == kBondBatchSize) flush();
   }
+  if (batch.count > 0) flush();
   return flagged;
 }
 

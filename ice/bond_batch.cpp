@@ -1,0 +1,113 @@
+#include "ice/bond_batch.h"
+
+#include <cmath>
+
+#include "ice/pair_batch.h"  // cpuHasAvx2
+
+namespace icebond::ice {
+namespace {
+
+// Three-vector helpers on plain doubles (the simd loop needs scalars, not Eigen objects).
+struct V3 {
+  double x, y, z;
+};
+[[gnu::always_inline]] inline V3 add(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+[[gnu::always_inline]] inline V3 sub(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+[[gnu::always_inline]] inline V3 mul(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
+[[gnu::always_inline]] inline double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+[[gnu::always_inline]] inline V3 cross(V3 a, V3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+// Rodrigues with precomputed coefficients: c v + s (phi x v) + t (phi . v) phi.
+[[gnu::always_inline]] inline V3 spinVector(V3 v, V3 phi, double c, double s, double t) {
+  return add(add(mul(c, v), mul(s, cross(phi, v))), mul(t * dot(phi, v), phi));
+}
+// Smallest rotation onto the new normal: v + k x v + k x (k x v) / (1 + cos), or v if degenerate.
+[[gnu::always_inline]] inline V3 tiltVector(V3 v, V3 axis, double inverseOnePlusCos, bool degenerate) {
+  const V3 kv = cross(axis, v);
+  const V3 turned = add(add(v, kv), mul(inverseOnePlusCos, cross(axis, kv)));
+  return V3{degenerate ? v.x : turned.x, degenerate ? v.y : turned.y, degenerate ? v.z : turned.z};
+}
+
+[[gnu::always_inline]] inline void evaluate(BondBatch& b, double dt) {
+  const int count = b.count;
+  // (no `omp simd` here: GCC 12 then keeps the V3 temporaries in memory; the loop vectoriser does it)
+  for (int l = 0; l < count; ++l) {
+    const V3 sep{b.sx[l], b.sy[l], b.sz[l]};
+    const double length = std::sqrt(dot(sep, sep));
+    const V3 n = mul(1.0 / length, sep);
+
+    // turn the stored vectors with the bond: mean spin (series of Rodrigues' coefficients; lanes
+    // beyond it go to the scalar law), then the smallest rotation onto the new normal
+    const V3 wi{b.wix[l], b.wiy[l], b.wiz[l]}, wj{b.wjx[l], b.wjy[l], b.wjz[l]};
+    const V3 phi = mul(dt, mul(0.5, add(wi, wj)));
+    const double a2 = dot(phi, phi);
+    b.needsScalar[l] = a2 < 1e-6 ? 0.0 : 1.0;
+    const double half = 1.0 - a2 / 12.0 * (1.0 - a2 / 30.0);
+    const double c = 1.0 - 0.5 * a2 * half;
+    const double s = 1.0 - a2 / 6.0 * (1.0 - a2 / 20.0 * (1.0 - a2 / 42.0));
+    const double t = 0.5 * half;
+    const V3 oldNormal = spinVector(V3{b.nx[l], b.ny[l], b.nz[l]}, phi, c, s, t);
+    const V3 axis = cross(oldNormal, n);
+    const double cosTilt = dot(oldNormal, n);
+    const bool degenerate = cosTilt <= -1.0 + 1e-12;
+    const double inverseOnePlusCos = 1.0 / (degenerate ? 1.0 : 1.0 + cosTilt);
+    V3 fs = tiltVector(spinVector(V3{b.fsx[l], b.fsy[l], b.fsz[l]}, phi, c, s, t), axis, inverseOnePlusCos, degenerate);
+    V3 mb = tiltVector(spinVector(V3{b.mbx[l], b.mby[l], b.mbz[l]}, phi, c, s, t), axis, inverseOnePlusCos, degenerate);
+    fs = sub(fs, mul(dot(fs, n), n));
+    mb = sub(mb, mul(dot(mb, n), n));
+
+    // relative kinematics at the bond centre
+    const V3 armI = mul(length * b.ri[l] / (b.ri[l] + b.rj[l]), n);
+    const V3 armJ = sub(armI, sep);
+    const V3 vi{b.vix[l], b.viy[l], b.viz[l]}, vj{b.vjx[l], b.vjy[l], b.vjz[l]};
+    const V3 relV = sub(add(vj, cross(wj, armJ)), add(vi, cross(wi, armI)));
+    const V3 relW = sub(wj, wi);
+    const double vn = dot(relV, n);
+    const V3 vs = sub(relV, mul(vn, n));
+    const double wn = dot(relW, n);
+    const V3 ws = sub(relW, mul(wn, n));
+
+    // elastic update (Potyondy & Cundall 2004, Eq. 11-12)
+    const double fn = b.kNormal[l] * (b.restLength[l] - length);
+    fs = sub(fs, mul(b.kShear[l] * dt, vs));
+    const double mt = b.twist[l] - b.kTwist[l] * dt * wn;
+    mb = sub(mb, mul(b.kBend[l] * dt, ws));
+
+    // loads with viscous damping
+    const V3 forceOnJ = sub(sub(add(mul(fn, n), fs), mul(b.cNormal[l] * vn, n)), mul(b.cShear[l], vs));
+    const V3 momentOnJ = sub(sub(add(mul(mt, n), mb), mul(b.cTwist[l] * wn, n)), mul(b.cBend[l], ws));
+    const V3 torqueOnJ = add(momentOnJ, cross(armJ, forceOnJ));
+    const V3 torqueOnI = add(mul(-1.0, momentOnJ), cross(armI, mul(-1.0, forceOnJ)));
+
+    b.nx[l] = n.x; b.ny[l] = n.y; b.nz[l] = n.z;
+    b.fsx[l] = fs.x; b.fsy[l] = fs.y; b.fsz[l] = fs.z;
+    b.mbx[l] = mb.x; b.mby[l] = mb.y; b.mbz[l] = mb.z;
+    b.twist[l] = mt;
+    b.normalForce[l] = fn;
+    b.shearMagnitude[l] = std::sqrt(dot(fs, fs));
+    b.bendMagnitude[l] = std::sqrt(dot(mb, mb));
+    b.fjx[l] = forceOnJ.x; b.fjy[l] = forceOnJ.y; b.fjz[l] = forceOnJ.z;
+    b.tix[l] = torqueOnI.x; b.tiy[l] = torqueOnI.y; b.tiz[l] = torqueOnI.z;
+    b.tjx[l] = torqueOnJ.x; b.tjy[l] = torqueOnJ.y; b.tjz[l] = torqueOnJ.z;
+  }
+}
+
+}  // namespace
+
+void evaluateBondBatchGeneric(BondBatch& batch, double dt) { evaluate(batch, dt); }
+
+#if defined(__x86_64__) && !defined(__AVX2__)
+[[gnu::target("avx2")]] void evaluateBondBatchAvx2(BondBatch& batch, double dt) { evaluate(batch, dt); }
+#else
+void evaluateBondBatchAvx2(BondBatch& batch, double dt) { evaluate(batch, dt); }
+#endif
+
+void evaluateBondBatch(BondBatch& batch, double dt) {
+  static const bool avx2 = cpuHasAvx2();
+  if (avx2) evaluateBondBatchAvx2(batch, dt);
+  else evaluateBondBatchGeneric(batch, dt);
+}
+
+}  // namespace icebond::ice

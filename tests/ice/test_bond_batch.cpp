@@ -1,0 +1,123 @@
+// The batched bond law (ice/bond_batch.h) against the scalar law of ice/parallel_bond.h, bond by
+// bond, on random bonds with spin, shear, bending and twist; and its AVX2 build against the generic
+// one, bitwise.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "ice/bond_batch.h"
+#include "ice/pair_batch.h"
+#include "ice/parallel_bond.h"
+
+using namespace icebond::ice;
+
+namespace {
+
+struct RandomBond {
+  BondState state;
+  BondKinematics kin;
+  BondStiffness stiffness;
+  BondDamping damping;
+};
+
+RandomBond randomBond(std::mt19937& rng, double spinScale) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto vec = [&](double s) { return Eigen::Vector3d(s * u(rng), s * u(rng), s * u(rng)); };
+  RandomBond r;
+  r.kin.radiusI = 0.38 + 0.05 * u(rng);
+  r.kin.radiusJ = 0.38 + 0.05 * u(rng);
+  const Eigen::Vector3d n0 = Eigen::Vector3d(1.0 + 0.1 * u(rng), 0.2 * u(rng), 0.2 * u(rng)).normalized();
+  r.state.restLength = r.kin.radiusI + r.kin.radiusJ;
+  r.state.normal = n0;
+  r.kin.separation = (r.state.restLength * (1.0 + 1e-5 * u(rng))) * (n0 + vec(1e-4)).normalized();
+  r.state.normalForce = 1e4 * u(rng);
+  r.state.shearForce = vec(1e4);
+  r.state.shearForce -= r.state.shearForce.dot(n0) * n0;
+  r.state.twistMoment = 1e3 * u(rng);
+  r.state.bendMoment = vec(1e3);
+  r.state.bendMoment -= r.state.bendMoment.dot(n0) * n0;
+  r.kin.velocityI = vec(0.5);
+  r.kin.velocityJ = vec(0.5);
+  r.kin.angularVelocityI = vec(spinScale);
+  r.kin.angularVelocityJ = vec(spinScale);
+  r.stiffness = {2.5e9, 1.0e9, 7e7, 9e7};
+  r.damping = {3e5, 2e5, 1e4, 1.2e4};
+  return r;
+}
+
+void load(BondBatch& b, int l, const RandomBond& r) {
+  b.bond[l] = std::uint32_t(l);
+  b.sx[l] = r.kin.separation.x(); b.sy[l] = r.kin.separation.y(); b.sz[l] = r.kin.separation.z();
+  b.ri[l] = r.kin.radiusI; b.rj[l] = r.kin.radiusJ;
+  b.vix[l] = r.kin.velocityI.x(); b.viy[l] = r.kin.velocityI.y(); b.viz[l] = r.kin.velocityI.z();
+  b.vjx[l] = r.kin.velocityJ.x(); b.vjy[l] = r.kin.velocityJ.y(); b.vjz[l] = r.kin.velocityJ.z();
+  b.wix[l] = r.kin.angularVelocityI.x(); b.wiy[l] = r.kin.angularVelocityI.y(); b.wiz[l] = r.kin.angularVelocityI.z();
+  b.wjx[l] = r.kin.angularVelocityJ.x(); b.wjy[l] = r.kin.angularVelocityJ.y(); b.wjz[l] = r.kin.angularVelocityJ.z();
+  b.restLength[l] = r.state.restLength;
+  b.nx[l] = r.state.normal.x(); b.ny[l] = r.state.normal.y(); b.nz[l] = r.state.normal.z();
+  b.fsx[l] = r.state.shearForce.x(); b.fsy[l] = r.state.shearForce.y(); b.fsz[l] = r.state.shearForce.z();
+  b.mbx[l] = r.state.bendMoment.x(); b.mby[l] = r.state.bendMoment.y(); b.mbz[l] = r.state.bendMoment.z();
+  b.twist[l] = r.state.twistMoment;
+  b.kNormal[l] = r.stiffness.normal; b.kShear[l] = r.stiffness.shear;
+  b.kTwist[l] = r.stiffness.twist; b.kBend[l] = r.stiffness.bend;
+  b.cNormal[l] = r.damping.normal; b.cShear[l] = r.damping.shear;
+  b.cTwist[l] = r.damping.twist; b.cBend[l] = r.damping.bend;
+}
+
+double relative(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).norm() / std::max(b.norm(), 1e-300); }
+
+}  // namespace
+
+TEST(BondBatch, MatchesScalarLawBondByBond) {
+  std::mt19937 rng(21);
+  const double dt = 2.5e-5;
+  BondBatch batch;
+  batch.count = kBondBatchSize;
+  RandomBond bonds[kBondBatchSize];
+  for (int l = 0; l < kBondBatchSize; ++l) {
+    // lane 5 spins at 200 rad/s: 5e-3 rad a step, beyond the series: the batch must hand it back
+    bonds[l] = randomBond(rng, l == 5 ? 200.0 : 2.0);
+    load(batch, l, bonds[l]);
+  }
+  evaluateBondBatch(batch, dt);
+  for (int l = 0; l < kBondBatchSize; ++l) {
+    if (l == 5) {
+      EXPECT_EQ(batch.needsScalar[l], 1.0) << "a 5e-3 rad turn is outside the batch's series";
+      continue;
+    }
+    ASSERT_EQ(batch.needsScalar[l], 0.0);
+    const RandomBond& r = bonds[l];
+    const BondUpdate u = advanceParallelBond(r.state, r.kin, r.stiffness, dt);
+    const BondLoads loads = parallelBondLoads(u, r.damping);
+    // the same operations grouped differently (Eigen's sums): round-off, 1e-12 relative
+    EXPECT_LT(relative(Eigen::Vector3d(batch.nx[l], batch.ny[l], batch.nz[l]), u.state.normal), 1e-14);
+    EXPECT_NEAR(batch.normalForce[l], u.state.normalForce, 1e-9 * std::abs(u.state.normalForce) + 1e-12);
+    EXPECT_LT(relative(Eigen::Vector3d(batch.fsx[l], batch.fsy[l], batch.fsz[l]), u.state.shearForce), 1e-12);
+    EXPECT_LT(relative(Eigen::Vector3d(batch.mbx[l], batch.mby[l], batch.mbz[l]), u.state.bendMoment), 1e-12);
+    EXPECT_NEAR(batch.twist[l], u.state.twistMoment, 1e-12 * std::abs(u.state.twistMoment));
+    EXPECT_LT(relative(Eigen::Vector3d(batch.fjx[l], batch.fjy[l], batch.fjz[l]), loads.forceOnJ), 1e-12);
+    EXPECT_LT(relative(Eigen::Vector3d(batch.tix[l], batch.tiy[l], batch.tiz[l]), loads.torqueOnI), 1e-12);
+    EXPECT_LT(relative(Eigen::Vector3d(batch.tjx[l], batch.tjy[l], batch.tjz[l]), loads.torqueOnJ), 1e-12);
+    EXPECT_NEAR(batch.shearMagnitude[l], u.state.shearForce.norm(), 1e-12 * u.state.shearForce.norm());
+    EXPECT_NEAR(batch.bendMagnitude[l], u.state.bendMoment.norm(), 1e-12 * u.state.bendMoment.norm());
+  }
+}
+
+TEST(BondBatch, Avx2AndGenericAgreeBitwise) {
+  if (!cpuHasAvx2()) GTEST_SKIP() << "this CPU has no AVX2";
+  std::mt19937 rng(4);
+  for (int count : {1, 3, 5, kBondBatchSize}) {
+    BondBatch a;
+    a.count = count;
+    for (int l = 0; l < count; ++l) load(a, l, randomBond(rng, 2.0));
+    BondBatch b = a;
+    evaluateBondBatchGeneric(a, 2.5e-5);
+    evaluateBondBatchAvx2(b, 2.5e-5);
+    for (int l = 0; l < count; ++l) {
+      ASSERT_TRUE(std::isfinite(a.fjx[l]));
+      EXPECT_EQ(a.fjx[l], b.fjx[l]); EXPECT_EQ(a.fjy[l], b.fjy[l]); EXPECT_EQ(a.fjz[l], b.fjz[l]);
+      EXPECT_EQ(a.tix[l], b.tix[l]); EXPECT_EQ(a.tjz[l], b.tjz[l]);
+      EXPECT_EQ(a.fsx[l], b.fsx[l]); EXPECT_EQ(a.mbz[l], b.mbz[l]); EXPECT_EQ(a.twist[l], b.twist[l]);
+    }
+  }
+}
