@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "ice/pair_batch.h"  // cpuHasAvx2
+#include "ice/cpu_features.h"
 
 namespace icebond::ice {
 namespace {
@@ -105,8 +105,7 @@ void evaluateBondBatchAvx2(BondBatch& batch, double dt) { evaluate(batch, dt); }
 #endif
 
 void evaluateBondBatch(BondBatch& batch, double dt) {
-  static const bool avx2 = cpuHasAvx2();
-  if (avx2) evaluateBondBatchAvx2(batch, dt);
+  if (cpuHasAvx2()) evaluateBondBatchAvx2(batch, dt);
   else evaluateBondBatchGeneric(batch, dt);
 }
 

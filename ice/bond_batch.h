@@ -40,7 +40,7 @@ struct alignas(64) BondBatch {
 
 // Evaluates lanes [0, count).
 void evaluateBondBatch(BondBatch& batch, double dt);
-// The two builds, for tests (the AVX2 one only where cpuHasAvx2(), ice/pair_batch.h).
+// The two builds, for tests (the AVX2 one only where cpuHasAvx2(), ice/cpu_features.h).
 void evaluateBondBatchGeneric(BondBatch& batch, double dt);
 void evaluateBondBatchAvx2(BondBatch& batch, double dt);
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "ice/cpu_features.h"
 #include "ice/hertz_mindlin.h"
 
 namespace icebond::ice {
@@ -74,15 +75,12 @@ void evaluatePairBatchGeneric(PairBatch& batch, double dt) { evaluate(batch, dt)
 
 #if defined(__x86_64__) && !defined(__AVX2__)
 [[gnu::target("avx2")]] void evaluatePairBatchAvx2(PairBatch& batch, double dt) { evaluate(batch, dt); }
-bool cpuHasAvx2() { return __builtin_cpu_supports("avx2"); }
 #else  // not x86-64, or the whole build already targets AVX2
 void evaluatePairBatchAvx2(PairBatch& batch, double dt) { evaluate(batch, dt); }
-bool cpuHasAvx2() { return false; }
 #endif
 
 void evaluatePairBatch(PairBatch& batch, double dt) {
-  static const bool avx2 = cpuHasAvx2();
-  if (avx2) evaluatePairBatchAvx2(batch, dt);
+  if (cpuHasAvx2()) evaluatePairBatchAvx2(batch, dt);
   else evaluatePairBatchGeneric(batch, dt);
 }
 

@@ -33,9 +33,8 @@ struct alignas(64) PairBatch {
 // instruction) when the CPU has it, SSE2 (2 lanes) otherwise; both perform the same IEEE
 // operations in the same order (no FMA contraction), so the results are bitwise the same.
 void evaluatePairBatch(PairBatch& batch, double dt);
-// The two builds, for tests; the AVX2 one may only be called when cpuHasAvx2().
+// The two builds, for tests; the AVX2 one may only be called when cpuHasAvx2() (ice/cpu_features.h).
 void evaluatePairBatchGeneric(PairBatch& batch, double dt);
 void evaluatePairBatchAvx2(PairBatch& batch, double dt);
-bool cpuHasAvx2();
 
 }  // namespace icebond::ice

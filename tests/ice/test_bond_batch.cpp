@@ -6,6 +6,7 @@
 #include <random>
 
 #include "ice/bond_batch.h"
+#include "ice/cpu_features.h"
 #include "ice/pair_batch.h"
 #include "ice/parallel_bond.h"
 

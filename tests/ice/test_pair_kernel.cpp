@@ -11,6 +11,7 @@
 #include <omp.h>
 #endif
 
+#include "ice/cpu_features.h"
 #include "ice/pair_batch.h"
 #include "ice/particle_system.h"
 #include "tests/test_support.h"
