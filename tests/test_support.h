@@ -18,6 +18,8 @@ struct OneThread {
   int previous = omp_get_max_threads();
   OneThread() { omp_set_num_threads(1); }
   ~OneThread() { omp_set_num_threads(previous); }
+#else
+  OneThread() {}  // user-provided: a guard object is not an "unused variable"
 #endif
 };
 
