@@ -138,17 +138,37 @@ std::size_t ParticleSystem::contactRows(std::uint32_t rowBegin, std::uint32_t ro
   const std::size_t nm = m_materials.size();
   Eigen::Vector3d* spring = m_pairSpring.data();
   PairBatch b;
+  // one material (the usual case): its pair coefficients fill every lane once, not per pair
+  const bool oneMaterial = nm == 1;
+  if (oneMaterial)
+    for (int l = 0; l < kPairBatchSize; ++l) {
+      const HertzPairMaterial& pm = m_pairMaterials[0];
+      b.young[l] = pm.effectiveYoung; b.shear[l] = pm.effectiveShear; b.beta[l] = pm.beta;
+      b.friction[l] = pm.friction; b.shearRoot[l] = pm.shearToNormalStiffnessRoot;
+    }
   auto flush = [&] {
     evaluatePairBatch(b, dt);
+    // consecutive lanes mostly share their first particle (one row): sum those in registers
+    std::uint32_t current = b.first[0] - base;
+    Eigen::Vector3d fi = Eigen::Vector3d::Zero(), ti = Eigen::Vector3d::Zero();
     for (int l = 0; l < b.count; ++l) {
       const std::uint32_t i = b.first[l] - base, j = b.second[l] - base;
+      if (i != current) {
+        force[current] += fi;
+        torque[current] += ti;
+        fi.setZero();
+        ti.setZero();
+        current = i;
+      }
       spring[b.pair[l]] = Eigen::Vector3d(b.sx[l], b.sy[l], b.sz[l]);
       const Eigen::Vector3d f(b.fx[l], b.fy[l], b.fz[l]);
-      force[i] += f;
+      fi += f;
+      ti += Eigen::Vector3d(b.tix[l], b.tiy[l], b.tiz[l]);
       force[j] -= f;
-      torque[i] += Eigen::Vector3d(b.tix[l], b.tiy[l], b.tiz[l]);
       torque[j] += Eigen::Vector3d(b.tjx[l], b.tjy[l], b.tjz[l]);
     }
+    force[current] += fi;
+    torque[current] += ti;
     b.count = 0;
   };
   std::size_t active = 0;
@@ -177,9 +197,11 @@ std::size_t ParticleSystem::contactRows(std::uint32_t rowBegin, std::uint32_t ro
       b.vjx[l] = v[j].x(); b.vjy[l] = v[j].y(); b.vjz[l] = v[j].z();
       b.wjx[l] = w[j].x(); b.wjy[l] = w[j].y(); b.wjz[l] = w[j].z();
       b.sx[l] = spring[k].x(); b.sy[l] = spring[k].y(); b.sz[l] = spring[k].z();
-      const HertzPairMaterial& pm = pairRow[mat[j]];
-      b.young[l] = pm.effectiveYoung; b.shear[l] = pm.effectiveShear; b.beta[l] = pm.beta;
-      b.friction[l] = pm.friction; b.shearRoot[l] = pm.shearToNormalStiffnessRoot;
+      if (!oneMaterial) {
+        const HertzPairMaterial& pm = pairRow[mat[j]];
+        b.young[l] = pm.effectiveYoung; b.shear[l] = pm.effectiveShear; b.beta[l] = pm.beta;
+        b.friction[l] = pm.friction; b.shearRoot[l] = pm.shearToNormalStiffnessRoot;
+      }
       if (b.count == kPairBatchSize) flush();
     }
   }

@@ -56,7 +56,7 @@ void referenceForces(const ParticleSystem& ps, std::vector<Eigen::Vector3d>& spr
 
 // Runs the comparison on a side^3 lattice with the given thread count.
 void compareWithReference(int side, int threads, std::size_t minContacts) {
-  icebond::testing::OneThread restore;
+  icebond::testing::OneThread restore;  // restores the thread count at the end
 #ifdef ICEBOND_HAVE_OPENMP
   omp_set_num_threads(threads);
 #else
