@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ice/cpu_features.h"
+#include "ice/parallel_bond.h"
 
 namespace icebond::ice {
 namespace {
@@ -43,15 +44,13 @@ struct V3 {
     const V3 wi{b.wix[l], b.wiy[l], b.wiz[l]}, wj{b.wjx[l], b.wjy[l], b.wjz[l]};
     const V3 phi = mul(dt, mul(0.5, add(wi, wj)));
     const double a2 = dot(phi, phi);
-    b.needsScalar[l] = a2 < 1e-6 ? 0.0 : 1.0;
-    const double half = 1.0 - a2 / 12.0 * (1.0 - a2 / 30.0);
-    const double c = 1.0 - 0.5 * a2 * half;
-    const double s = 1.0 - a2 / 6.0 * (1.0 - a2 / 20.0 * (1.0 - a2 / 42.0));
-    const double t = 0.5 * half;
+    b.needsScalar[l] = a2 < kRotationSeriesLimit2 ? 0.0 : 1.0;
+    const RotationCoefficients bySpin = rotationSeriesCoefficients(a2);
+    const double c = bySpin.c, s = bySpin.s, t = bySpin.t;
     const V3 oldNormal = spinVector(V3{b.nx[l], b.ny[l], b.nz[l]}, phi, c, s, t);
     const V3 axis = cross(oldNormal, n);
     const double cosTilt = dot(oldNormal, n);
-    const bool degenerate = cosTilt <= -1.0 + 1e-12;
+    const bool degenerate = cosTilt <= kFlipCosine;
     const double inverseOnePlusCos = 1.0 / (degenerate ? 1.0 : 1.0 + cosTilt);
     V3 fs = tiltVector(spinVector(V3{b.fsx[l], b.fsy[l], b.fsz[l]}, phi, c, s, t), axis, inverseOnePlusCos, degenerate);
     V3 mb = tiltVector(spinVector(V3{b.mbx[l], b.mby[l], b.mbz[l]}, phi, c, s, t), axis, inverseOnePlusCos, degenerate);

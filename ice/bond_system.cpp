@@ -104,7 +104,6 @@ std::size_t BondSystem::evaluateBonds(ParticleSystem& system, std::uint32_t acti
     }
     batch.count = 0;
   };
-  batch.count = 0;
   for (std::uint32_t a = activeBegin; a < activeEnd; ++a) {
     const std::uint32_t b = m_active[a];
     const std::uint32_t i = B.first[b], j = B.second[b];

@@ -111,13 +111,20 @@ struct BondLoads {
 struct RotationCoefficients {
   double c = 1.0, s = 1.0, t = 0.5;
 };
+constexpr double kRotationSeriesLimit2 = 1e-6;  // a^2 below which the series holds (a < 1e-3 rad)
+// The series alone (for a^2 < kRotationSeriesLimit2), also used lane by lane (ice/bond_batch.cpp).
+[[gnu::always_inline]] inline RotationCoefficients rotationSeriesCoefficients(double angle2) {
+  RotationCoefficients r;
+  const double half = 1.0 - angle2 / 12.0 * (1.0 - angle2 / 30.0);  // 2 (1 - cos a) / a^2
+  r.c = 1.0 - 0.5 * angle2 * half;
+  r.s = 1.0 - angle2 / 6.0 * (1.0 - angle2 / 20.0 * (1.0 - angle2 / 42.0));
+  r.t = 0.5 * half;
+  return r;
+}
 inline RotationCoefficients rotationCoefficients(double angle2) {
   RotationCoefficients r;
-  if (angle2 < 1e-6) {
-    const double half = 1.0 - angle2 / 12.0 * (1.0 - angle2 / 30.0);  // 2 (1 - cos a) / a^2
-    r.c = 1.0 - 0.5 * angle2 * half;
-    r.s = 1.0 - angle2 / 6.0 * (1.0 - angle2 / 20.0 * (1.0 - angle2 / 42.0));
-    r.t = 0.5 * half;
+  if (angle2 < kRotationSeriesLimit2) {
+    r = rotationSeriesCoefficients(angle2);
   } else {
     const double a = std::sqrt(angle2);
     r.c = std::cos(a);
@@ -140,11 +147,12 @@ struct RotationOnto {
   double inverseOnePlusCos = 1.0;                  // 1 / (1 + cos theta)
   bool degenerate = false;                         // a = -b: no unique rotation; vectors are kept
 };
+constexpr double kFlipCosine = -1.0 + 1e-12;  // a . b at or below it: a flip within one step (never in practice)
 inline RotationOnto rotationOnto(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   RotationOnto r;
   r.axis = a.cross(b);
   const double c = a.dot(b);
-  r.degenerate = c <= -1.0 + 1e-12;  // a flip within one step (never in practice)
+  r.degenerate = c <= kFlipCosine;
   r.inverseOnePlusCos = r.degenerate ? 0.0 : 1.0 / (1.0 + c);
   return r;
 }

@@ -10,7 +10,6 @@
 #include "ice/pair_batch.h"
 #include "ice/validation.h"
 
-
 namespace icebond::ice {
 
 void WaterConfig::validate() const {
@@ -138,14 +137,14 @@ std::size_t ParticleSystem::contactRows(std::uint32_t rowBegin, std::uint32_t ro
   const std::size_t nm = m_materials.size();
   Eigen::Vector3d* spring = m_pairSpring.data();
   PairBatch b;
+  auto setMaterial = [&b](int l, const HertzPairMaterial& pm) {
+    b.young[l] = pm.effectiveYoung; b.shear[l] = pm.effectiveShear; b.beta[l] = pm.beta;
+    b.friction[l] = pm.friction; b.shearRoot[l] = pm.shearToNormalStiffnessRoot;
+  };
   // one material (the usual case): its pair coefficients fill every lane once, not per pair
   const bool oneMaterial = nm == 1;
   if (oneMaterial)
-    for (int l = 0; l < kPairBatchSize; ++l) {
-      const HertzPairMaterial& pm = m_pairMaterials[0];
-      b.young[l] = pm.effectiveYoung; b.shear[l] = pm.effectiveShear; b.beta[l] = pm.beta;
-      b.friction[l] = pm.friction; b.shearRoot[l] = pm.shearToNormalStiffnessRoot;
-    }
+    for (int l = 0; l < kPairBatchSize; ++l) setMaterial(l, m_pairMaterials[0]);
   auto flush = [&] {
     evaluatePairBatch(b, dt);
     // consecutive lanes mostly share their first particle (one row): sum those in registers
@@ -197,11 +196,7 @@ std::size_t ParticleSystem::contactRows(std::uint32_t rowBegin, std::uint32_t ro
       b.vjx[l] = v[j].x(); b.vjy[l] = v[j].y(); b.vjz[l] = v[j].z();
       b.wjx[l] = w[j].x(); b.wjy[l] = w[j].y(); b.wjz[l] = w[j].z();
       b.sx[l] = spring[k].x(); b.sy[l] = spring[k].y(); b.sz[l] = spring[k].z();
-      if (!oneMaterial) {
-        const HertzPairMaterial& pm = pairRow[mat[j]];
-        b.young[l] = pm.effectiveYoung; b.shear[l] = pm.effectiveShear; b.beta[l] = pm.beta;
-        b.friction[l] = pm.friction; b.shearRoot[l] = pm.shearToNormalStiffnessRoot;
-      }
+      if (!oneMaterial) setMaterial(l, pairRow[mat[j]]);
       if (b.count == kPairBatchSize) flush();
     }
   }

@@ -45,17 +45,23 @@ void setRigid(ParticleStore& st, const std::vector<Eigen::Vector3d>& x0, const E
   }
 }
 
+// Two touching spheres of radius r at the origin and at (2r, 0, 0), bonded with the default type.
+std::shared_ptr<BondSystem> bondedPair(ParticleSystem& ps, double r) {
+  auto bonds = std::make_shared<BondSystem>();
+  ps.addParticle({0, 0, 0}, r);
+  ps.addParticle({2 * r, 0, 0}, r);
+  bonds->addBond(ps, 0, 1, bonds->addType(BondType{}));
+  ps.addInteraction(bonds);
+  return bonds;
+}
+
 }  // namespace
 
 TEST(BondSystem, StiffnessThroughTheParticleSystemEqualsKnA) {
   const OneThread oneThread;
   ParticleSystem ps(dry());
-  auto bonds = std::make_shared<BondSystem>();
   const double r = 0.38;
-  ps.addParticle({0, 0, 0}, r);
-  ps.addParticle({2 * r, 0, 0}, r);
-  bonds->addBond(ps, 0, 1, bonds->addType(BondType{}));
-  ps.addInteraction(bonds);
+  const auto bonds = bondedPair(ps, r);
   const double delta = 2e-6;
   ps.store().position[1].x() += delta;  // stretch
   ps.computeForces(1e-5);
@@ -109,12 +115,8 @@ TEST(BondSystem, RigidMotionKeepsEveryBondAndZeroForce) {
 TEST(BondSystem, StoredShearAndBendingRotateWithARigidBody) {
   const OneThread oneThread;
   ParticleSystem ps(dry());
-  auto bonds = std::make_shared<BondSystem>();
   const double r = 0.38;
-  ps.addParticle({0, 0, 0}, r);
-  ps.addParticle({2 * r, 0, 0}, r);
-  bonds->addBond(ps, 0, 1, bonds->addType(BondType{}));
-  ps.addInteraction(bonds);
+  const auto bonds = bondedPair(ps, r);
   auto& st = ps.store();
   for (auto& f : st.flags) f = kParticleFixed;
   BondStore& b = bonds->bonds();
