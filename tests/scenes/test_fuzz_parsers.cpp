@@ -4,9 +4,10 @@
 // dropped, the file cut, NULs, huge exponents, hex floats). Each must either parse or throw the
 // parser's own error (ParameterError, WamitFormatError); any other exception, a crash or a hang fails.
 // ICEBOND_FUZZ_ITERATIONS sets the mutations per parser (default 2000; `SANITIZE=1 scripts/test.sh`
-// runs them under ASan and UBSan).
+// runs them under ASan and UBSan), ICEBOND_FUZZ_ONLY a comma-separated list of targets to run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -14,6 +15,8 @@
 #include <functional>
 #include <random>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "hydro/triangle_mesh.h"
 #include "hydro/wamit_reader.h"
@@ -37,6 +40,16 @@ std::string slurp(const fs::path& f) {
 int iterations() {
   const char* e = std::getenv("ICEBOND_FUZZ_ITERATIONS");
   return e ? std::max(1, std::atoi(e)) : 2000;
+}
+
+// ICEBOND_FUZZ_ONLY=name[,name...] runs only those targets (the long local runs, one process each).
+bool selected(const std::string& name) {
+  const char* e = std::getenv("ICEBOND_FUZZ_ONLY");
+  if (!e || !*e) return true;
+  std::stringstream list(e);
+  for (std::string item; std::getline(list, item, ',');)
+    if (item == name) return true;
+  return false;
 }
 
 std::string mutate(std::string s, std::mt19937_64& rng) {
@@ -75,6 +88,7 @@ std::string mutate(std::string s, std::mt19937_64& rng) {
 // Runs `parse` on `iterations()` mutations of `seed` written to `file`; returns the executions.
 long fuzz(const std::string& name, const std::string& seed, const fs::path& file,
           const std::function<void(const fs::path&)>& parse) {
+  if (!selected(name)) return 0;
   std::mt19937_64 rng(std::hash<std::string>{}(name));
   const int n = iterations();
   long accepted = 0, refused = 0;
@@ -102,6 +116,31 @@ long fuzz(const std::string& name, const std::string& seed, const fs::path& file
   return n;
 }
 
+// The lines of a WAMIT file whose first field (the period) is among its first `periods` distinct values
+// and, when `headings` > 0, whose second field (the heading of a .3) is among its first `headings`: a
+// short seed with the file's whole structure (several periods, the same pairs in each), so the same
+// parser sees ten to fifty times more mutations per second than on the full file.
+std::string firstPeriods(const std::string& text, int periods, int headings = 0) {
+  std::istringstream in(text);
+  std::vector<std::string> seenPeriods, seenHeadings;
+  std::string line, kept;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string period, heading;
+    fields >> period >> heading;
+    const auto known = [](std::vector<std::string>& seen, const std::string& v, int limit) {
+      if (std::find(seen.begin(), seen.end(), v) != seen.end()) return true;
+      if (int(seen.size()) >= limit) return false;
+      seen.push_back(v);
+      return true;
+    };
+    if (!known(seenPeriods, period, periods)) continue;
+    if (headings > 0 && !known(seenHeadings, heading, headings)) continue;
+    kept += line + "\n";
+  }
+  return kept;
+}
+
 fs::path scratch() {
   const fs::path d = fs::temp_directory_path() / ("icebond_fuzz_" + std::to_string(::getpid()));
   fs::create_directories(d);
@@ -123,6 +162,7 @@ TEST(FuzzParsers, FloaterIni) {
 }
 
 TEST(FuzzParsers, SetValues) {
+  if (!selected("set-values")) GTEST_SKIP() << "ICEBOND_FUZZ_ONLY leaves set-values out";
   std::mt19937_64 rng(7);
   const int n = iterations();
   long refused = 0;
@@ -156,6 +196,12 @@ TEST(FuzzParsers, WamitRadiationAndHydrostatics) {
   for (int line = 0; line < 888; ++line) cut = x3.find('\n', cut) + 1;
   x3.resize(cut);
   fuzz("wamit-3", x3, d / "s.3", [](const fs::path& f) { hydro::readWamitExcitation(f); });
+  // short seeds: A0, A-infinity and three periods of the .1; three periods and two headings of the .3
+  const std::string x1Short = firstPeriods(slurp(oc3 / "Spar.1"), 5), x3Short = firstPeriods(x3, 3, 2);
+  ASSERT_EQ(std::count(x1Short.begin(), x1Short.end(), '\n'), 5 * 10);  // 10 (i, j) pairs per period
+  ASSERT_EQ(std::count(x3Short.begin(), x3Short.end(), '\n'), 3 * 2 * 6);
+  fuzz("wamit-1-short", x1Short, d / "t.1", [](const fs::path& f) { hydro::readWamitRadiation(f); });
+  fuzz("wamit-3-short", x3Short, d / "t.3", [](const fs::path& f) { hydro::readWamitExcitation(f); });
 }
 
 TEST(FuzzParsers, MoorDyn) {
