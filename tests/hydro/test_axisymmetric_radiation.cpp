@@ -1,5 +1,8 @@
 // Axisymmetric radiation BEM (hydro/axisymmetric_radiation.h) against published and independent references:
-//   - floating hemisphere, surge: Hulme (1982) Table 2; heave and surge limits: exact image solutions;
+//   - floating hemisphere, surge: Hulme (1982) Table 2 (two transcriptions); heave: Hulme (1982) Table 1 and his
+//   eq. (3.18); heave and surge limits: exact image solutions;
+//   - truncated vertical cylinder, finite depth: two eigenfunction-matching programs (program output, not a
+//   publication: no published table was found);
 //   - OC3-Hywind spar: NREL's WAMIT file tests/data/oc3_hywind/Spar.1 (Jonkman 2010, provenance in its
 //   README);
 //   - reciprocity, B >= 0, the WAMIT .1 round trip, bad input;
@@ -57,6 +60,56 @@ struct Hemisphere {
 const Hemisphere& unitHemisphere() {
   static const Hemisphere h;
   return h;
+}
+
+// Hulme (1982), J. Fluid Mech. 121, 443-463, Table 1 (heave: A33 / (rho 2/3 pi a^3), B33 / (rho 2/3 pi a^3
+// omega)) and Table 2 (surge, the same for A11, B11) at the 24 values of K a = omega^2 a / g from 0.1 to 10 that
+// both tables list. Read from a second transcription of both tables, tests/data/hulme1982_full.txt of the public
+// repository winsccssvly/HydroBEM (commit ec347ec7), whose script scripts/extract_hulme.py says it parsed them from
+// a Markdown conversion of the paper, each row checked against the PDF; the paper itself was not available here.
+// Four decimals, as printed.
+struct HulmeRow {
+  double ka, a33, b33, a11, b11;
+};
+constexpr HulmeRow kHulme[] = {
+    {0.1, 0.8627, 0.1816, 0.5223, 0.0011}, {0.2, 0.7938, 0.2793, 0.5515, 0.0082},
+    {0.3, 0.7157, 0.3254, 0.5848, 0.0255}, {0.4, 0.6452, 0.3410, 0.6175, 0.0557},
+    {0.5, 0.5861, 0.3391, 0.6439, 0.0987}, {0.6, 0.5381, 0.3271, 0.6586, 0.1516},
+    {0.7, 0.4999, 0.3098, 0.6582, 0.2092}, {0.8, 0.4698, 0.2899, 0.6421, 0.2653},
+    {0.9, 0.4464, 0.2691, 0.6127, 0.3145}, {1.0, 0.4284, 0.2484, 0.5740, 0.3535},
+    {1.2, 0.4047, 0.2096, 0.4860, 0.3978}, {1.4, 0.3924, 0.1756, 0.4038, 0.4061},
+    {1.6, 0.3871, 0.1469, 0.3371, 0.3929}, {1.8, 0.3864, 0.1229, 0.2865, 0.3695},
+    {2.0, 0.3884, 0.1031, 0.2493, 0.3424}, {2.5, 0.3988, 0.0674, 0.1951, 0.2769},
+    {3.0, 0.4111, 0.0452, 0.1720, 0.2237}, {4.0, 0.4322, 0.0219, 0.1620, 0.1511},
+    {5.0, 0.4471, 0.0116, 0.1679, 0.1073}, {6.0, 0.4574, 0.0066, 0.1772, 0.0794},
+    {7.0, 0.4647, 0.0040, 0.1865, 0.0608}, {8.0, 0.4700, 0.0026, 0.1949, 0.0479},
+    {9.0, 0.4740, 0.0017, 0.2022, 0.0386}, {10.0, 0.4771, 0.0012, 0.2085, 0.0317}};
+
+// the unit hemisphere at the 24 K a of kHulme (rho = g = a = 1, so omega = sqrt(K a)), solved once
+const RadiationCoefficients& hulmeTableSolve() {
+  static const RadiationCoefficients c = [] {
+    std::vector<double> w;
+    for (const HulmeRow& r : kHulme) w.push_back(std::sqrt(r.ka));
+    return unitHemisphere().solver.solve(w);
+  }();
+  return c;
+}
+
+// truncated vertical cylinder, radius a = 1, draft d = 1 (waterline, side, flat bottom to the axis); rho = g = 1.
+// Panels 0.025 a (waterline and the bottom edge 0.01 a): 85 panels. At 0.05 a (45 panels) the largest difference from
+// both references below is 1.0 % (A55) and 0.76 % (B33 at K a = 1.5), at 0.025 a 0.45 % and 0.31 %: first order in
+// the panel size, as the sharp bottom edge makes it.
+RadiationCoefficients truncatedCylinder(double depth, const std::vector<double>& ka) {
+  const std::vector<MeridianPoint> cyl{{1.0, 0.0}, {1.0, -1.0}, {0.0, -1.0}};
+  AxisymmetricRadiationOptions o;
+  o.waterDensity = 1.0;
+  o.gravity = 1.0;
+  o.waterDepth = depth;
+  o.panelSize = 0.025;
+  o.waterlinePanelSize = 0.01;
+  std::vector<double> w;
+  for (double k : ka) w.push_back(std::sqrt(k));
+  return AxisymmetricRadiationSolver(cyl, o).solve(w);
 }
 
 // OC3-Hywind hull below the waterline (Jonkman 2010, NREL/TP-500-47535, table 2-1;
@@ -124,6 +177,112 @@ TEST(HydroRadiation, HemisphereSurgeMatchesHulme1982Table2) {
   for (std::size_t i = 0; i < wb.size(); ++i)
     EXPECT_NEAR(cb.damping[i](0, 0) / (m0 * wb[i]), bHulme[i], 0.02 * bHulme[i]) << "Ka = " << kaB[i];
   EXPECT_NEAR(c.addedMassInfinite(0, 0) / m0, 0.2732, 0.02 * 0.2732);
+}
+
+// Hulme (1982), Table 1 (heave), all 24 rows 0.1 <= K a <= 10 (kHulme, where the transcription is named), and the
+// K a -> 0 limit L = 0.830951 of his eq. (3.18) (the row K a = 0 of Table 1 to four digits; the K a -> inf row, 1/2,
+// is the image limit of HemisphereImageLimitsAreExact). Tolerance 2 % of each value, the issue's. B33 is compared where the table
+// prints at least 0.0100 (K a <= 5): below that (0.0066 ... 0.0012 at K a = 6 ... 10) the four-decimal rounding
+// alone is 0.8 ... 4 % of the value, so a 2 % comparison would test the rounding, not the solver; there the BEM
+// differs from the printed values by at most 6e-5 (K a = 6; 3e-5 at 128 panels), 2e-4 of the largest B33
+// (docs/hydro.md). Measured at 64 panels: A33 within 0.12 % (K a = 2.5), B33 within 0.11 %, A33(0) +0.004 %.
+TEST(HydroRadiation, HemisphereHeaveMatchesHulme1982Table1) {
+  const RadiationCoefficients& c = hulmeTableSolve();
+  const double m0 = 2.0 * kPi / 3.0;
+  int dampingRows = 0;
+  for (std::size_t i = 0; i < c.frequencies.size(); ++i) {
+    const HulmeRow& r = kHulme[i];
+    ASSERT_NEAR(c.frequencies[i], std::sqrt(r.ka), 1e-12);
+    EXPECT_NEAR(c.addedMass[i](2, 2) / m0, r.a33, 0.02 * r.a33) << "Ka = " << r.ka;
+    if (r.b33 < 0.01) continue;
+    ++dampingRows;
+    EXPECT_NEAR(c.damping[i](2, 2) / (m0 * c.frequencies[i]), r.b33, 0.02 * r.b33) << "Ka = " << r.ka;
+  }
+  EXPECT_EQ(dampingRows, 19);
+  EXPECT_NEAR(c.addedMassZero(2, 2) / m0, 0.830951, 0.02 * 0.830951);
+}
+
+// Hulme (1982), Table 2 (surge) in the same second transcription (kHulme): all 24 rows of A11, and B11 where the
+// table prints at least 0.0100 (K a >= 0.3; the rows 0.0011 and 0.0082 are rounded by 4.5 % and 0.6 %). This
+// extends the test of Table 2 above, whose transcription stops listing B11 at K a = 1.4, to K a = 10. The two
+// transcriptions disagree in four entries: A11 at K a = 0.7 (0.6682 there, 0.6582 here), 1.8 (0.2866, 0.2865), 2.5
+// (0.1961, 0.1951) and B11 at 1.4 (0.406, 0.4061). The BEM gives 0.6581, 0.2866, 0.1951, 0.4060: the first
+// transcription's 0.6682 and 0.1961 are a digit off (its 0.6682 would also be a spike between 0.6586 and 0.6421),
+// the other two are the last digit. Tolerance 2 %. Measured at 64 panels: within 0.15 % except near the irregular
+// frequencies of the m = 1 interior problem, which this solver does not remove (K a = 4: A11 +0.70 %; K a = 7: A11
+// -1.13 %, B11 -0.84 %; at 128 panels +0.19 %, -0.29 %, -0.13 %), and at K a = 10, 12 panels to a wavelength (A11
+// -0.29 %, B11 -0.92 %; at 128 panels -0.06 %, -0.24 %).
+TEST(HydroRadiation, HemisphereSurgeMatchesSecondTranscriptionOfHulme1982Table2) {
+  const RadiationCoefficients& c = hulmeTableSolve();
+  const double m0 = 2.0 * kPi / 3.0;
+  int dampingRows = 0;
+  for (std::size_t i = 0; i < c.frequencies.size(); ++i) {
+    const HulmeRow& r = kHulme[i];
+    EXPECT_NEAR(c.addedMass[i](0, 0) / m0, r.a11, 0.02 * r.a11) << "Ka = " << r.ka;
+    if (r.b11 < 0.01) continue;
+    ++dampingRows;
+    EXPECT_NEAR(c.damping[i](0, 0) / (m0 * c.frequencies[i]), r.b11, 0.02 * r.b11) << "Ka = " << r.ka;
+  }
+  EXPECT_EQ(dampingRows, 22);
+  // the two entries where the transcriptions differ by more than the last digit: this one is right
+  EXPECT_NEAR(c.addedMass[6](0, 0) / m0, 0.6582, 0.002 * 0.6582);   // K a = 0.7 (not 0.6682)
+  EXPECT_NEAR(c.addedMass[15](0, 0) / m0, 0.1951, 0.002 * 0.1951);  // K a = 2.5 (not 0.1961)
+}
+
+// Truncated vertical cylinder in finite depth, NOT a published table: no tabulated values of a truncated cylinder
+// were found (Yeung 1981, Appl. Ocean Res. 3(3), 119-133, and the later eigenfunction-matching papers give their
+// cylinder results as figures, as far as the search reached; docs/hydro.md). The reference is program output: the
+// eigenfunction-matching solution (the formulation of Yeung 1981 and Garrett 1971, heave as Bhatta & Rahman 1995,
+// surge as Bhatta 2003) computed by the public repository winsccssvly/HydroBEM (commit ec347ec7), file
+// tests/data/cylinder_finite_depth.txt, written by its scripts/gen_cylinder_reference.py, which states its truncation
+// converged and extrapolated to better than 5e-6. a = d = 1, h / a = 2 and 4, K a = omega^2 a / g = 0.4, 0.8, 1.5
+// (below the first irregular frequency, K a = 2.44), A / (rho a^3) and B / (rho omega a^3). Tolerance 2 %. Measured
+// (85 panels): A33 +0.13 ... +0.17 %, B33 -0.03 ... -0.31 %, A11 and B11 +0.03 ... +0.06 %.
+TEST(HydroRadiation, TruncatedCylinderFiniteDepthMatchesEigenfunctionMatching) {
+  struct Row {
+    double h, ka, a33, b33, a11, b11;
+  };
+  const Row rows[] = {{2.0, 0.4, 1.940154076, 0.7107076064, 2.370760208, 0.5503827251},
+                      {2.0, 0.8, 1.775587193, 0.3687504810, 2.144233779, 1.403494321},
+                      {2.0, 1.5, 1.864562768, 0.07744079602, 0.8730149751, 1.541754199},
+                      {4.0, 0.4, 1.795795693, 0.4819582811, 2.350909834, 0.3209168026},
+                      {4.0, 0.8, 1.641386768, 0.2529078152, 2.295169736, 1.385449664},
+                      {4.0, 1.5, 1.701092427, 0.05303661989, 0.8747950954, 1.552711742}};
+  for (double h : {2.0, 4.0}) {
+    const RadiationCoefficients c = truncatedCylinder(h, {0.4, 0.8, 1.5});
+    for (const Row& r : rows) {
+      if (r.h != h) continue;
+      const std::size_t i = r.ka == 0.4 ? 0 : r.ka == 0.8 ? 1 : 2;
+      const double w = c.frequencies[i];
+      EXPECT_NEAR(c.addedMass[i](2, 2), r.a33, 0.02 * r.a33) << "h " << h << " Ka " << r.ka;
+      EXPECT_NEAR(c.damping[i](2, 2) / w, r.b33, 0.02 * r.b33) << "h " << h << " Ka " << r.ka;
+      EXPECT_NEAR(c.addedMass[i](0, 0), r.a11, 0.02 * r.a11) << "h " << h << " Ka " << r.ka;
+      EXPECT_NEAR(c.damping[i](0, 0) / w, r.b11, 0.02 * r.b11) << "h " << h << " Ka " << r.ka;
+    }
+  }
+}
+
+// The same cylinder against a second, independent semi-analytic program, also program output and not a
+// publication: pre_postprocessing_python/SecondOrder/truncated_cylinder_reference.py of the public repository
+// Marine-Renewable-Energies-Lab/HAMS-MREL (eigenfunction matching after Garrett 1971 and Yeung 1981, with a
+// corner-singular basis in the gap), whose values for radius 10 m, draft 10 m, depth 100 m at omega = 0.7 rad/s
+// (g = 9.80665, moments about the waterplane centre) are quoted in test/test_qtf_motion.f90 of that repository
+// (commit b8d79369) as A/rho = 2492.18 (11), -8852.26 (15), 1748.00 (33), 54844.27 (55) and B/(rho omega) = 544.31,
+// -1706.77, 419.78, 5351.79. Scaled to a = 1: h / a = 10, K a = 0.49 * 10 / 9.80665, A over rho a^3, a^4, a^5. It
+// also checks the pitch and surge-pitch terms. (Its other two frequencies, 1.8 and 2.8 rad/s, lie above the first
+// irregular frequency of this hull, 1.55 rad/s, which this solver does not remove.) Tolerance 2 %. Measured (85
+// panels): A11 +0.06 %, A15 +0.21 %, A33 +0.14 %, A55 +0.45 %, B11 +0.06 %, B15 +0.16 %, B33 -0.09 %, B55 +0.30 %.
+TEST(HydroRadiation, TruncatedCylinderMatchesHamsMrelSemiAnalyticReference) {
+  const RadiationCoefficients c = truncatedCylinder(10.0, {0.49 * 10.0 / 9.80665});
+  const double w = c.frequencies[0];
+  const std::pair<int, int> pairs[] = {{0, 0}, {0, 4}, {2, 2}, {4, 4}};
+  const double a[] = {2492.18 / 1e3, -8852.26 / 1e4, 1748.00 / 1e3, 54844.27 / 1e5};  // A / (rho a^k), a = 10 m
+  const double b[] = {544.31 / 1e3, -1706.77 / 1e4, 419.78 / 1e3, 5351.79 / 1e5};
+  for (int k = 0; k < 4; ++k) {
+    const auto [i, j] = pairs[k];
+    EXPECT_NEAR(c.addedMass[0](i, j), a[k], 0.02 * std::abs(a[k])) << "A" << i + 1 << j + 1;
+    EXPECT_NEAR(c.damping[0](i, j) / w, b[k], 0.02 * std::abs(b[k])) << "B" << i + 1 << j + 1;
+  }
 }
 
 // Exact limits by images: omega -> 0 (rigid lid) makes surge the translation of a whole sphere in unbounded
