@@ -18,6 +18,12 @@
 
 namespace icebond::hydro {
 
+// Defaults of the kernel's sample interval and memory length [s], one place for every scene. 200 s:
+// a damping table cut below the irregular frequency (the BEM's) leaves a slowly decaying
+// sin(w_max t)/t ring in K, and 60 s changed the Arctic Spar's pitch damping by 15 % (docs/hydro.md §14).
+inline constexpr double kDefaultRadiationSampleInterval = 0.05;
+inline constexpr double kDefaultRadiationMemory = 200.0;
+
 // K(t) of one coefficient from B(omega) (piecewise-linear table, ascending omega) [SI / s].
 double retardationValue(const std::vector<double>& omega, const std::vector<double>& damping, double t);
 

@@ -35,6 +35,7 @@
 #include "hydro/hull_dynamics.h"
 #include "hydro/hull_profile.h"
 #include "hydro/hydrostatics.h"
+#include "hydro/radiation_memory.h"
 #include "hydro/triangle_mesh.h"
 #include "hydro/wamit_reader.h"
 #include "mooring/moordyn_reader.h"
@@ -125,10 +126,8 @@ struct FloaterLoadOptions {
   bool nonlinearHydrostatics = false;  // exact submerged volume instead of the linear matrix
   mooring::MooringModel mooringModel = mooring::MooringModel::QuasiStaticCatenary;  // a MoorDyn mooring
   double mooringSettle = 60.0;              // lumped-mass lines relax this long at the start pose [s]
-  double radiationSampleInterval = 0.05;    // WAMIT radiation memory [s]
-  // [s]: 200 s, since a table cut below the irregular frequency (the BEM's) leaves a slowly decaying
-  // sin(w_max t)/t ring in K, and 60 s changed the Arctic Spar's pitch damping by 15 % (docs/hydro.md §14)
-  double radiationMemory = 200.0;
+  double radiationSampleInterval = hydro::kDefaultRadiationSampleInterval;  // radiation memory kernel [s]
+  double radiationMemory = hydro::kDefaultRadiationMemory;                  // [s]
 };
 btx::HullBodyDef floaterHullDef(const FloaterModel& model, const ice::Material* iceMaterial);
 // Hydrostatics, Morison drag, radiation memory (WAMIT or BEM), the mooring and the extra damping.

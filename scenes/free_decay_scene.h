@@ -12,6 +12,7 @@
 #include <string>
 
 #include "hydro/decay_analysis.h"
+#include "hydro/radiation_memory.h"
 #include "scenes/arctic_spar.h"
 
 namespace icebond::scenes {
@@ -35,8 +36,8 @@ struct FreeDecaySetup {
   double yawStiffness = 0.0;           // [N m/rad]; 0: from the design
   std::string wamitRoot;               // ROOT.1 / ROOT.hst instead of strip theory (empty: none)
   double wamitLength = 1.0;            // WAMIT ULEN [m]
-  double radiationSampleInterval = 0.05;  // [s]
-  double radiationMemory = 200.0;         // [s] (FloaterLoadOptions::radiationMemory)
+  double radiationSampleInterval = hydro::kDefaultRadiationSampleInterval;  // [s]
+  double radiationMemory = hydro::kDefaultRadiationMemory;                  // [s]
   SparMooring mooring = SparMooring::Spring;
   bool mooringChosen = false;  // `mooring` given explicitly: an error for a floater without a MoorDyn mooring
   double mooringSettle = 60.0;  // lumped-mass lines relaxed at the offset pose first [s]

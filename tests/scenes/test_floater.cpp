@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "hydro/radiation_memory.h"
 #include "hydro/triangle_mesh.h"
@@ -288,28 +290,27 @@ TEST(Floater, BemKeysAreCheckedByName) {
   EXPECT_NEAR(ok.bemIrregularFrequency, 2.17, 0.01);
   EXPECT_NEAR(ok.wamit->frequencies.back(), 0.9 * ok.bemIrregularFrequency, 1e-12);  // frequency-max = 0
   EXPECT_EQ(ok.wamit->frequencies.size(), 50u);
-  std::string e = err(base + "panel-size = 0\n", false);
-  EXPECT_NE(e.find("'hydrodynamics.panel-size' = 0"), std::string::npos) << e;
-  EXPECT_NE(e.find("(0, 50]"), std::string::npos) << e;
-  e = err(base + "waterline-panel-size = 3\n", false);
-  EXPECT_NE(e.find("'hydrodynamics.waterline-panel-size' = 3"), std::string::npos) << e;
-  EXPECT_NE(e.find("[0, 2]"), std::string::npos) << e;
-  e = err(base + "frequency-count = 2.5\n", false);
-  EXPECT_NE(e.find("'hydrodynamics.frequency-count'"), std::string::npos) << e;
-  EXPECT_NE(e.find("2.5"), std::string::npos) << e;
-  EXPECT_NE(e.find("[2, 2000]"), std::string::npos) << e;
-  e = err(base + "frequency-min = -0.1\n", false);
-  EXPECT_NE(e.find("'hydrodynamics.frequency-min' = -0.1"), std::string::npos) << e;
-  e = err(base + "frequency-min = 0.5\nfrequency-max = 0.4\n", false);
-  EXPECT_NE(e.find("'hydrodynamics.frequency-max' = 0.4"), std::string::npos) << e;
-  EXPECT_NE(e.find("(0.5, 100]"), std::string::npos) << e;
-  e = err(base + "frequency-max = 2.5\n", true);
-  EXPECT_NE(e.find("'hydrodynamics.frequency-max' = 2.5 rad/s is out of range"), std::string::npos) << e;
-  EXPECT_NE(e.find("irregular frequency"), std::string::npos) << e;
-  EXPECT_NE(e.find("2.17"), std::string::npos) << "the estimate: " << e;
-  e = err(cylinderText(kCylinderMass) + "[hydrodynamics]\npanel-size = 1\n", false);
-  EXPECT_NE(e.find("'hydrodynamics.panel-size'"), std::string::npos) << e;
-  EXPECT_NE(e.find("belongs to 'hydrodynamics.model' = bem, but the model is strip-theory"), std::string::npos) << e;
+  // each bad file, whether the error comes when the floater is prepared, and what the message must name
+  struct Case {
+    std::string text;
+    bool prepare;
+    std::vector<std::string> names;
+  };
+  const Case cases[] = {
+      {base + "panel-size = 0\n", false, {"'hydrodynamics.panel-size' = 0", "(0, 50]"}},
+      {base + "waterline-panel-size = 3\n", false, {"'hydrodynamics.waterline-panel-size' = 3", "[0, 2]"}},
+      {base + "frequency-count = 2.5\n", false, {"'hydrodynamics.frequency-count'", "2.5", "[2, 2000]"}},
+      {base + "frequency-min = -0.1\n", false, {"'hydrodynamics.frequency-min' = -0.1"}},
+      {base + "frequency-min = 0.5\nfrequency-max = 0.4\n", false, {"'hydrodynamics.frequency-max' = 0.4", "(0.5, 100]"}},
+      {base + "frequency-max = 2.5\n", true,
+       {"'hydrodynamics.frequency-max' = 2.5 rad/s is out of range", "irregular frequency", "2.17"}},
+      {cylinderText(kCylinderMass) + "[hydrodynamics]\npanel-size = 1\n", false,
+       {"'hydrodynamics.panel-size'", "belongs to 'hydrodynamics.model' = bem, but the model is strip-theory"}},
+  };
+  for (const Case& c : cases) {
+    const std::string e = err(c.text, c.prepare);
+    for (const std::string& name : c.names) EXPECT_NE(e.find(name), std::string::npos) << name << " in: " << e;
+  }
 }
 
 // Bodies of revolution in either direction: a frustum narrowing upwards through the water line (the
