@@ -114,3 +114,83 @@ TEST(SparIce, MacroPropertiesGiveTheCalibratedBondsAndConflictWithMicroKeys) {
   EXPECT_NE(r.output.find("ice-flexural-strength"), std::string::npos) << r.output;
   fs::remove_all(dir);
 }
+
+namespace {
+struct LoadSample {
+  double time, fx, fz;
+  int broken, contacts;
+};
+std::vector<LoadSample> readLoads(const fs::path& csvFile) {
+  std::ifstream csv(csvFile);
+  std::string line;
+  std::getline(csv, line);
+  const auto header = split(line);
+  std::map<std::string, std::size_t> col;
+  for (std::size_t k = 0; k < header.size(); ++k) col[header[k]] = k;
+  std::vector<LoadSample> out;
+  while (std::getline(csv, line)) {
+    const auto v = split(line);
+    out.push_back({std::stod(v[col.at("time_s")]), std::stod(v[col.at("ice_Fx_N")]), std::stod(v[col.at("ice_Fz_N")]),
+                   int(std::stod(v[col.at("broken_bonds")])), int(std::stod(v[col.at("hull_contacts")]))});
+  }
+  return out;
+}
+}  // namespace
+
+// The speed issue's "the physics does not move with dt", where one run can answer it: a small sheet
+// pushed onto the cone at the derived dt (0.5 x the lattice limit) and at dt/2, from the first contact
+// through two failure events (6 bonds at 0.048 s, 12 at 0.100 s) to 0.14 s. There the response is
+// deterministic in the initial state, so it must converge: window mean and maximum of Fx and Fz within
+// 2 % (measured 0.19 % and 0.01 %), every sample within 2 % of the window's largest load (measured
+// 0.2 %), and the same failures within one sample (measured: at the same samples). At 0.9 x the limit
+// against its half the window mean differs by 85 % and 58 bonds break instead of 12: the test can fail.
+// Later, the failure sequence of a fracturing sheet is chaotic: a 1 mm change of the initial gap moves
+// the default scene's mean load over 1.5-3.1 s as much as halving dt does (docs/paper_study.md), so a
+// single run past the first failures cannot show dt convergence; an ensemble can.
+TEST(SparIce, LoadsUpToTheFirstFailuresConvergeInTheTimeStep) {
+  const fs::path dir = fs::temp_directory_path() / ("icebond_spar_dt_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string common = " -q --threads 1 --set domain-width=8 upstream-length=3 lateral-boundary=free feed=no"
+                             " initial-sheet=upstream duration=0.14 output-interval=0.001 floater=design"
+                             " mooring=spring ice-gap=0.01";
+  auto r = icebond::testing::runCli("run spar-ice --out " + (dir / "dt").string() + common);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const double dt = iniValue(dir / "dt" / "scene.ini", "derived: dt");
+  ASSERT_GT(dt, 0.0);
+  std::ostringstream half;
+  half.precision(17);
+  half << 0.5 * dt;
+  r = icebond::testing::runCli("run spar-ice --out " + (dir / "half").string() + common + " --set dt=" + half.str());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto a = readLoads(dir / "dt" / "timeseries.csv"), b = readLoads(dir / "half" / "timeseries.csv");
+  ASSERT_EQ(a.size(), b.size());
+  double meanA[2] = {0, 0}, meanB[2] = {0, 0}, maxA[2] = {0, 0}, maxB[2] = {0, 0};
+  int n = 0;
+  for (const auto& s : a) {
+    if (s.contacts == 0) continue;
+    ++n;
+    meanA[0] += s.fx; meanA[1] += s.fz;
+    maxA[0] = std::max(maxA[0], s.fx); maxA[1] = std::max(maxA[1], s.fz);
+  }
+  for (const auto& s : b) {
+    if (s.contacts == 0) continue;
+    meanB[0] += s.fx; meanB[1] += s.fz;
+    maxB[0] = std::max(maxB[0], s.fx); maxB[1] = std::max(maxB[1], s.fz);
+  }
+  ASSERT_GT(n, 50) << "the sheet must be on the cone for most of the window";
+  ASSERT_GT(a.back().broken, 0) << "the window must hold failures";
+  for (int c = 0; c < 2; ++c) {
+    EXPECT_NEAR(meanB[c] / meanA[c], 1.0, 0.02) << (c ? "Fz" : "Fx") << " window mean";
+    EXPECT_NEAR(maxB[c] / maxA[c], 1.0, 0.02) << (c ? "Fz" : "Fx") << " window maximum";
+  }
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_NEAR(b[k].fx, a[k].fx, 0.02 * maxA[0]) << "t = " << a[k].time;
+    EXPECT_NEAR(b[k].fz, a[k].fz, 0.02 * maxA[1]) << "t = " << a[k].time;
+    // the same failures within one sample (an event can fall either side of a sample boundary)
+    const int lo = a[k == 0 ? 0 : k - 1].broken, hi = a[std::min(k + 1, a.size() - 1)].broken;
+    EXPECT_TRUE(b[k].broken >= lo && b[k].broken <= hi) << "t = " << a[k].time << ": " << b[k].broken << " broken at dt/2, "
+                                                         << a[k].broken << " at dt";
+  }
+  EXPECT_EQ(b.back().broken, a.back().broken);
+  fs::remove_all(dir);
+}
