@@ -95,6 +95,23 @@ const RadiationCoefficients& hulmeTableSolve() {
   return c;
 }
 
+// A_dd and B_dd of the 24-row solve against the table's columns (a, b), 2 % each; B only where the table
+// prints at least 0.0100 (below, its four-decimal rounding alone exceeds 0.6 %). Returns the B rows compared.
+int compareWithHulme(int dof, double HulmeRow::*a, double HulmeRow::*b) {
+  const RadiationCoefficients& c = hulmeTableSolve();
+  const double m0 = 2.0 * kPi / 3.0;
+  int dampingRows = 0;
+  for (std::size_t i = 0; i < c.frequencies.size(); ++i) {
+    const HulmeRow& r = kHulme[i];
+    EXPECT_NEAR(c.frequencies[i], std::sqrt(r.ka), 1e-12);
+    EXPECT_NEAR(c.addedMass[i](dof, dof) / m0, r.*a, 0.02 * r.*a) << "Ka = " << r.ka;
+    if (r.*b < 0.01) continue;
+    ++dampingRows;
+    EXPECT_NEAR(c.damping[i](dof, dof) / (m0 * c.frequencies[i]), r.*b, 0.02 * r.*b) << "Ka = " << r.ka;
+  }
+  return dampingRows;
+}
+
 // truncated vertical cylinder, radius a = 1, draft d = 1 (waterline, side, flat bottom to the axis); rho = g = 1.
 // Panels 0.025 a (waterline and the bottom edge 0.01 a): 85 panels. At 0.05 a (45 panels) the largest difference from
 // both references below is 1.0 % (A55) and 0.76 % (B33 at K a = 1.5), at 0.025 a 0.45 % and 0.31 %: first order in
@@ -187,19 +204,8 @@ TEST(HydroRadiation, HemisphereSurgeMatchesHulme1982Table2) {
 // differs from the printed values by at most 6e-5 (K a = 6; 3e-5 at 128 panels), 2e-4 of the largest B33
 // (docs/hydro.md). Measured at 64 panels: A33 within 0.12 % (K a = 2.5), B33 within 0.11 %, A33(0) +0.004 %.
 TEST(HydroRadiation, HemisphereHeaveMatchesHulme1982Table1) {
-  const RadiationCoefficients& c = hulmeTableSolve();
-  const double m0 = 2.0 * kPi / 3.0;
-  int dampingRows = 0;
-  for (std::size_t i = 0; i < c.frequencies.size(); ++i) {
-    const HulmeRow& r = kHulme[i];
-    ASSERT_NEAR(c.frequencies[i], std::sqrt(r.ka), 1e-12);
-    EXPECT_NEAR(c.addedMass[i](2, 2) / m0, r.a33, 0.02 * r.a33) << "Ka = " << r.ka;
-    if (r.b33 < 0.01) continue;
-    ++dampingRows;
-    EXPECT_NEAR(c.damping[i](2, 2) / (m0 * c.frequencies[i]), r.b33, 0.02 * r.b33) << "Ka = " << r.ka;
-  }
-  EXPECT_EQ(dampingRows, 19);
-  EXPECT_NEAR(c.addedMassZero(2, 2) / m0, 0.830951, 0.02 * 0.830951);
+  EXPECT_EQ(compareWithHulme(2, &HulmeRow::a33, &HulmeRow::b33), 19);
+  EXPECT_NEAR(hulmeTableSolve().addedMassZero(2, 2) / (2.0 * kPi / 3.0), 0.830951, 0.02 * 0.830951);
 }
 
 // Hulme (1982), Table 2 (surge) in the same second transcription (kHulme): all 24 rows of A11, and B11 where the
@@ -215,15 +221,7 @@ TEST(HydroRadiation, HemisphereHeaveMatchesHulme1982Table1) {
 TEST(HydroRadiation, HemisphereSurgeMatchesSecondTranscriptionOfHulme1982Table2) {
   const RadiationCoefficients& c = hulmeTableSolve();
   const double m0 = 2.0 * kPi / 3.0;
-  int dampingRows = 0;
-  for (std::size_t i = 0; i < c.frequencies.size(); ++i) {
-    const HulmeRow& r = kHulme[i];
-    EXPECT_NEAR(c.addedMass[i](0, 0) / m0, r.a11, 0.02 * r.a11) << "Ka = " << r.ka;
-    if (r.b11 < 0.01) continue;
-    ++dampingRows;
-    EXPECT_NEAR(c.damping[i](0, 0) / (m0 * c.frequencies[i]), r.b11, 0.02 * r.b11) << "Ka = " << r.ka;
-  }
-  EXPECT_EQ(dampingRows, 22);
+  EXPECT_EQ(compareWithHulme(0, &HulmeRow::a11, &HulmeRow::b11), 22);
   // the two entries where the transcriptions differ by more than the last digit: this one is right
   EXPECT_NEAR(c.addedMass[6](0, 0) / m0, 0.6582, 0.002 * 0.6582);   // K a = 0.7 (not 0.6682)
   EXPECT_NEAR(c.addedMass[15](0, 0) / m0, 0.1951, 0.002 * 0.1951);  // K a = 2.5 (not 0.1961)
