@@ -4,6 +4,7 @@
 
 #include "hydro/morison_drag.h"
 
+#include "hydro/axisymmetric_radiation.h"
 #include "hydro/hydrostatics.h"
 
 #include <Eigen/Eigenvalues>
@@ -115,7 +116,7 @@ ArcticSparDesign designArcticSpar(const ArcticSparInputs& in) {
   d.mass = rho * d.displacedVolume - in.mooringVerticalLoad / g;
   requirePositive("hull mass (rho V - mooring-vertical-load / g)", d.mass);
   // 4. added mass
-  d.addedMass = hydro::stripTheoryAddedMass(d.profile, rho, in.addedMass);
+  d.addedMass = in.addedMassOverride ? *in.addedMassOverride : hydro::stripTheoryAddedMass(d.profile, rho, in.addedMass);
   // 5. KG and spring stiffness for the surge and pitch periods
   const double extraPitch =
       in.useMooringStiffness ? in.mooringStiffness(4, 4) : -in.fairleadZ * in.mooringVerticalLoad;
@@ -210,7 +211,8 @@ std::string ArcticSparDesign::report() const {
     << " m^2, I_wp = " << waterplaneInertia << " m^4\n"
     << "  mooring vertical load F_v = " << in.mooringVerticalLoad << " N -> mass = rho V - F_v/g = " << mass
     << " kg\n"
-    << "  added mass (strip theory): A11 = " << addedMass(0, 0) << " kg, A15 = " << addedMass(0, 4)
+    << "  added mass (" << (in.addedMassOverride ? "given: the radiation BEM at the pitch period" : "strip theory")
+    << "): A11 = " << addedMass(0, 0) << " kg, A15 = " << addedMass(0, 4)
     << " kg m, A55 = " << addedMass(4, 4) << " kg m^2, A33 = " << addedMass(2, 2) << " kg\n"
     << "  pitch r_gyr = " << in.pitchRadiusOfGyration << " m (about CG) -> KG = " << kg << " m (zG = " << zG
     << " m), GM = " << gm << " m, C55 = " << pitchStiffness << " N m/rad\n"
@@ -297,11 +299,29 @@ FloaterDefinition arcticSparFloaterDefinition(const CoupledArcticSparDesign& c, 
   return f;
 }
 
+hydro::Matrix6d bemAddedMass(const FloaterDefinition& f, double omega) {
+  hydro::AxisymmetricRadiationOptions o;
+  o.waterDensity = f.water.density;
+  o.gravity = f.water.gravity;
+  o.waterDepth = f.waterDepth;
+  o.panelSize = f.bemPanelSize;
+  o.waterlinePanelSize = f.bemWaterlinePanelSize;
+  return hydro::AxisymmetricRadiationSolver(hydro::wettedMeridian(f.profile), o).solve({omega}).addedMass.front();
+}
+
 void writeArcticSparFloater(const std::filesystem::path& dir, const ArcticSparInputs& hullInputs,
                             const mooring::ArcticSparMooringDesignInputs& mooringInputs) {
   std::filesystem::create_directories(dir);
-  const CoupledArcticSparDesign c = designArcticSparWithMooring(hullInputs, mooringInputs);
   const std::filesystem::path moordyn = dir / "arctic_spar_mooring.dat";
+  // KG for the paper's pitch period with the file's own hydrodynamics: the design with strip theory gives
+  // the profile (which does not depend on the added mass), its BEM gives A(w) at the target pitch
+  // frequency, and the design is solved again with that A (strip theory's A55 is 17 % larger, and with it
+  // the BEM pitch period was 37.6 s instead of 39 s)
+  const CoupledArcticSparDesign stripDesign = designArcticSparWithMooring(hullInputs, mooringInputs);
+  ArcticSparInputs bemInputs = hullInputs;
+  bemInputs.addedMassOverride =
+      bemAddedMass(arcticSparFloaterDefinition(stripDesign, moordyn), 2 * M_PI / hullInputs.targetPitchPeriod);
+  const CoupledArcticSparDesign c = designArcticSparWithMooring(bemInputs, mooringInputs);
   {
     std::ofstream out(moordyn);
     if (!out) throw ParameterError("cannot write '" + moordyn.string() + "'");

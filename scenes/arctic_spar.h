@@ -16,6 +16,7 @@
 //  6. the heave period 2 pi sqrt((m + A33)/(rho g A_wp)) is then a prediction, not a target;
 //  7. yaw radius of gyration chosen (see yawRadiusOfGyration) and a yaw spring k R_f^2 as a placeholder.
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "bullet_ext/hull_body.h"
@@ -48,6 +49,10 @@ struct ArcticSparInputs {
   double targetSurgePeriod = 272.3;     // Table 2 [s]
   double targetPitchPeriod = 39.0;      // Table 2 [s]
   hydro::StripTheoryOptions addedMass;  // Ca = 1, keel disc coefficient 1
+  // When set, the added mass of steps 4-6 instead of strip theory: the floater file's radiation BEM A(w)
+  // at the target pitch frequency (writeArcticSparFloater), so that the file's own hydrodynamics give
+  // the paper's pitch period. Unset (floater=design): strip theory.
+  std::optional<hydro::Matrix6d> addedMassOverride;
   // When set, the mooring's own 6x6 stiffness at rest replaces the stand-in (spring k at the fairlead
   // and the vertical-load moment -z_f F_v) in step 5; the surge period is then the mooring's, only KG
   // is solved for the pitch period, and the heave prediction includes the mooring's K33.
@@ -70,7 +75,7 @@ struct ArcticSparDesign {
   double zG = 0.0;                 // CG height (reference point at still water) [m]
   double gm = 0.0;                 // metacentric height KB + BM - KG [m]
   hydro::HullMassProperties massProperties;
-  hydro::Matrix6d addedMass = hydro::Matrix6d::Zero();             // A_inf, strip theory [SI]
+  hydro::Matrix6d addedMass = hydro::Matrix6d::Zero();  // strip theory's A_inf, or inputs.addedMassOverride [SI]
   hydro::Matrix6d hydrostaticStiffness = hydro::Matrix6d::Zero();  // buoyancy only [SI]
   double pitchStiffness = 0.0;   // C55 incl. weight and mooring vertical load [N m/rad]
   double springStiffness = 0.0;  // horizontal stand-in mooring stiffness at the fairlead [N/m]
@@ -144,8 +149,12 @@ inline constexpr double kArcticSparKeelDragCoefficient = 0.94;
 // writeArcticSparFloater). The strip-theory coefficients of the design stay in the definition (unused by bem).
 FloaterDefinition arcticSparFloaterDefinition(const CoupledArcticSparDesign& design,
                                               const std::filesystem::path& moordynFile);
-// Writes DIR/arctic_spar.ini and DIR/arctic_spar_mooring.dat for the design of these inputs (the
-// shipped files in floaters/arctic_spar are this function's output for the defaults).
+// A(w) about (0,0,0) of a definition's profile by the radiation BEM with the definition's water, depth and
+// panel sizes, at one frequency [kg, kg m, kg m^2].
+hydro::Matrix6d bemAddedMass(const FloaterDefinition& definition, double omega);
+// Writes DIR/arctic_spar.ini and DIR/arctic_spar_mooring.dat for the design of these inputs, KG solved with
+// the file's BEM A(w) at the target pitch frequency (the shipped files in floaters/arctic_spar are this
+// function's output for the defaults).
 void writeArcticSparFloater(const std::filesystem::path& dir, const ArcticSparInputs& hullInputs = {},
                             const mooring::ArcticSparMooringDesignInputs& mooringInputs = {});
 

@@ -66,6 +66,7 @@ fs::path stripTheoryArcticSpar(const fs::path& dir) {
   FloaterDefinition f = readFloaterFile(arcticSparFloaterFile());
   f.hydrodynamics = FloaterHydrodynamics::StripTheory;
   f.keelDragCoefficient = SparLoadOptions().keelDragCoefficient;
+  f.mass = designArcticSparWithMooring().hull.massProperties;  // the KG solved with strip theory (the file's: BEM)
   const fs::path file = dir / "arctic_spar_strip_theory.ini";
   writeFloaterFile(f, file, "the shipped Arctic Spar with the built-in design's strip theory (test copy)");
   return file;
@@ -88,6 +89,19 @@ TEST(Floater, ShippedArcticSparFilesAreTheDesignCalculationsOutput) {
   for (const char* f : {"arctic_spar.ini", "arctic_spar_mooring.dat"})
     EXPECT_EQ(slurp(d / f), slurp(arcticSparFloaterFile().parent_path() / f))
         << f << " differs from the design: regenerate with `icebond floater write-arctic-spar floaters/arctic_spar`";
+}
+
+// The shipped file's KG is solved with its own BEM A(w) at the paper's pitch frequency: its linear 6-DOF
+// pitch period (A(w) at the mode's own frequency) is Table 2's 39.0 s within 0.1 % (measured 39.0006 s;
+// with strip theory's KG it was 37.6 s), and only the centre of gravity differs from the strip-theory design.
+TEST(Floater, ShippedArcticSparHasThePapersPitchPeriodWithItsBem) {
+  const FloaterModel m = prepareFloater(readFloaterFile(arcticSparFloaterFile()));
+  EXPECT_NEAR(m.naturalPeriods[4], 39.0, 0.001 * 39.0);
+  EXPECT_NEAR(m.naturalPeriods[3], 39.0, 0.001 * 39.0);
+  const ArcticSparDesign strip = designArcticSparWithMooring().hull;
+  EXPECT_EQ(m.definition.mass.mass, strip.massProperties.mass);
+  EXPECT_EQ(m.definition.mass.inertiaAboutCentreOfGravity, strip.massProperties.inertiaAboutCentreOfGravity);
+  EXPECT_GT(m.definition.mass.centreOfGravity.z(), strip.zG) << "the BEM's smaller A55 needs a higher CG for 39 s";
 }
 
 TEST(Floater, MooringThroughTheMoorDynFileIsTheDesignsBitForBit) {
@@ -227,7 +241,7 @@ TEST(Floater, ArcticSparBemHeaveDecayHasTheRadiationDampingOfItsCoefficients) {
 // stiffness at rest) with the added mass the time-domain model carries, A_inf + (A - A_inf) of the kernel
 // (Ogilvie 1964, RetardationFunction::addedMassMinusInfinite, the scene's 0.05 s and 60 s), at the mode's own
 // frequency: within 0.5 %. With the table's A(w) instead the prediction is longer: the kernel lacks B(w) above
-// 0.95 rad/s and with it part of A(w) - A_inf (measured 37.60 s against 37.1 s; docs/floaters.md).
+// 0.95 rad/s and with it part of A(w) - A_inf (measured 39.00 s against 38.6 s; docs/floaters.md).
 TEST(Floater, ArcticSparBemPitchDecayHasThePeriodOfItsKernel) {
   const FloaterModel m = prepareFloater(readFloaterFile(arcticSparFloaterFile()));
   ASSERT_TRUE(m.wamit);

@@ -77,9 +77,9 @@ TEST(FreeDecayArcticSparDesign, RejectsImpossibleTargets) {
 // theory; KG was solved for the paper's pitch period) through the CLI, against Table 2 within 3 %; heave
 // also within 0.5 % of the closed form above. The shipped file (the scene's default: BEM coefficients and
 // keel drag) in heave: against its own linear 6-DOF prediction within 0.5 % (measured -0.2 %, the kernel's
-// truncated B33 tail) and Table 2 within 3 %. Its pitch period is not the paper's (37.1 s: the BEM's pitch
-// added inertia is smaller than strip theory's, for which KG was designed; docs/hydro.md section 14), and
-// is checked against the linear model of its kernel in Floater.ArcticSparBemPitchDecayHasThePeriodOfItsKernel.
+// truncated B33 tail) and Table 2 within 3 %; in pitch (its KG solved with its BEM A(w) for 39 s): Table 2
+// within 3 % (measured 38.63 s, -0.9 %: the kernel, cut at 0.95 rad/s, carries less A55 than the table; it is
+// checked against the linear model of its kernel in Floater.ArcticSparBemPitchDecayHasThePeriodOfItsKernel).
 TEST(FreeDecayScene, HeaveAndPitchPeriodsMatchThePaper) {
   struct Case {
     const char* dof;
@@ -89,7 +89,6 @@ TEST(FreeDecayScene, HeaveAndPitchPeriodsMatchThePaper) {
   // mooring, and the shipped file (the default floater) with the catenary mooring
   for (const std::string mooring : {"spring", "catenary", "file"})
   for (const Case c : {Case{"heave", 24.7}, Case{"pitch", 39.0}}) {
-    if (mooring == "file" && std::string(c.dof) == "pitch") continue;
     const fs::path out = tempDir(c.dof);
     const std::string floater = mooring == "file" ? "" : " --set floater=design";
     const CliResult r = cli(std::string("run free-decay --set dof=") + c.dof + floater + " --set mooring=" +
@@ -105,7 +104,9 @@ TEST(FreeDecayScene, HeaveAndPitchPeriodsMatchThePaper) {
     if (mooring == "file") {
       ASSERT_TRUE(kv.count("predicted_period_s"));
       const double predicted = std::stod(kv["predicted_period_s"]);
-      EXPECT_NEAR(period, predicted, 0.005 * predicted) << c.dof << ", shipped file";
+      if (std::string(c.dof) == "heave") {
+        EXPECT_NEAR(period, predicted, 0.005 * predicted) << c.dof << ", shipped file";
+      }
       EXPECT_NEAR(period, c.paper, 0.03 * c.paper) << c.dof << ", shipped file";
     } else {
       EXPECT_NEAR(period, c.paper, 0.03 * c.paper) << c.dof << " with " << mooring;
