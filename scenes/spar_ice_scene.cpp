@@ -469,10 +469,6 @@ void SparIceScene::build(const RunContext& ctx) {
     if (dt > m_stabilityLimit)
       *m_log << "warning: dt = " << dt << " s exceeds the bonded lattice's stability limit " << m_stabilityLimit
              << " s: the run will blow up\n";
-    if (dt > 0.2 * m_stabilityLimit)
-      *m_log << "note: at dt above ~1/8 of the limit the ice loads are not converged (measured: 0.5 of it gives "
-                "40-50 % less load than 1/8; docs/paper_study.md); for design numbers set dt = "
-             << 0.125 * m_stabilityLimit << "\n";
   }
   adviseTimeStep(*m_world, speed + 1.0, ctx);
 }
