@@ -23,6 +23,7 @@
 #include <optional>
 #include <sstream>
 
+#include "common/decimal.h"
 #include "bullet_ext/hull_body.h"
 #include "bullet_ext/shape_contact.h"
 #include "ice/bond_system.h"
@@ -38,6 +39,8 @@
 #include "scenes/scene_snapshots.h"
 #include "scenes/scene_common.h"
 #include "scenes/spar_ice_scene.h"
+
+#include "common/decimal.h"
 #include "scenes/stepped_scene.h"
 
 namespace icebond::scenes {
@@ -160,8 +163,11 @@ void declareSparIce(Parameters& p) {
          "line model of the floater's MoorDyn mooring: quasi-static catenary or lumped-mass lines (spring: the "
          "design's linear stand-in, floater=design only)",
          {"catenary", "lumped-mass", "spring"});
-  p.real("dt", 0.0, "s", "time step (0: at most half the bonded lattice's computed stability limit, a whole number of "
-         "steps per output interval; docs/bonds.md)", 0.0, 1.0);
+  p.real("dt", 0.0, "s", "time step (0: at most dt-fraction of the bonded lattice's computed stability limit, a whole "
+         "number of steps per output interval; docs/bonds.md)", 0.0, 1.0);
+  p.real("dt-fraction", ice::kStableStepFraction, "-",
+         "with dt = 0: the derived step's largest fraction of the stability limit (time-step studies; the undamped "
+         "lattice blows up at 1)", 0.0, 0.95, false, true);
   p.positive("duration", 1.5, "s", "simulated time (the paper's cases: 300 s)");
   p.positive("output-interval", 0.01, "s", "time-series sample interval (ice loads averaged over it)");
   p.text("vtk-bonds", "yes",
@@ -297,6 +303,10 @@ void SparIceScene::build(const RunContext& ctx) {
   const double d = m_domain.diameter, r = 0.5 * d, rowPitch = d * std::sqrt(3.0) / 2.0;
 
   btx::IceWorldConfig wc;
+  if (p.getReal("dt") > 0 && p.isSet("dt-fraction"))
+    throw ParameterError("parameter 'dt-fraction' = " + formatShortest(p.getReal("dt-fraction")) +
+                         " applies to the derived step only, but 'dt' = " + formatShortest(p.getReal("dt")) +
+                         " s is given: set one of them");
   wc.timeStep = p.getReal("dt") > 0 ? p.getReal("dt") : 1e-5;  // a derived dt is set once the sheet exists
   wc.particles.gravity = {0, 0, -water.gravity};
   wc.particles.water.enabled = true;
@@ -419,7 +429,7 @@ void SparIceScene::build(const RunContext& ctx) {
   if (p.getReal("dt") <= 0) {
     // at most the fraction of the limit, and a whole number of steps per output interval, so that
     // samples (and a duration that is a multiple of the interval) fall on exact step counts
-    const double most = ice::kStableStepFraction * m_stabilityLimit;
+    const double most = p.getReal("dt-fraction") * m_stabilityLimit;
     m_world->setTimeStep(m_outputInterval / std::ceil(m_outputInterval / most * (1.0 - 1e-12)));
   }
   const double dt = m_world->config().timeStep;
@@ -446,7 +456,8 @@ void SparIceScene::build(const RunContext& ctx) {
   derived("upstream-length", m_domain.upstreamLength, "feed boundary upstream of the waterline [m]");
   derived("downstream-length", m_domain.downstreamLength, "removal line behind the hull axis [m]");
   derived("feed-boundary-x", m_feed->boundaryX(), "new columns enter here [m]");
-  derived("dt", dt, p.getReal("dt") > 0 ? "given [s]" : "<= 0.5 x the lattice's stability limit, output-interval / whole number [s]");
+  derived("dt", dt, p.getReal("dt") > 0 ? "given [s]"
+                                        : "<= dt-fraction x the lattice's stability limit, output-interval / whole number [s]");
   derived("stability-limit", m_stabilityLimit, "2 / omega_max of the bonded lattice (with bond damping: damped) [s]");
   derived("bond-youngs-modulus", spec.bond.youngsModulus, "[Pa]");
   derived("bond-strength", spec.bond.tensileStrength, "[Pa]");

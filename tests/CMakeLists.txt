@@ -25,6 +25,9 @@ endforeach()
 # The paper workflow end to end on its tiny configuration (every rule, every figure, results.csv).
 add_test(NAME paper_workflow_tiny COMMAND ${PROJECT_SOURCE_DIR}/workflows/paper/test_tiny.sh $<TARGET_FILE:icebond>)
 set_tests_properties(paper_workflow_tiny PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800 LABELS workflow)
+# The dt-ensemble workflow on its tiny configuration (runs at two dt-fractions, the comparison table).
+add_test(NAME dt_ensemble_workflow_tiny COMMAND ${PROJECT_SOURCE_DIR}/workflows/dt_ensemble/test_tiny.sh $<TARGET_FILE:icebond>)
+set_tests_properties(dt_ensemble_workflow_tiny PROPERTIES TIMEOUT 600 LABELS workflow)
 
 # The installed package: cmake --install into a temporary prefix, then examples/ built and run out of tree.
 add_test(NAME examples_installed COMMAND ${PROJECT_SOURCE_DIR}/examples/test_installed.sh ${PROJECT_BINARY_DIR})

@@ -98,6 +98,10 @@ TEST(Cli, BadInputGivesClearErrorAndNonZeroExit) {
       // spar-ice dt above the lattice's computed stability limit
       {"run spar-ice --out " + out.string() + " --set dt=1e-3 --set domain-width=8 --set upstream-length=3",
        "the run would blow up"},
+      // a given dt and a dt-fraction (which only shapes the derived dt); a fraction beyond its range
+      {"run spar-ice --out " + out.string() + " --set dt=1e-5 --set dt-fraction=0.25",
+       "'dt-fraction' = 0.25 applies to the derived step only, but 'dt' = 1e-05 s is given"},
+      {"run spar-ice --out " + out.string() + " --set dt-fraction=1", "'dt-fraction' = 1 - is out of range: allowed (0, 0.95]"},
       // the outputs' size checked against the disk before the first row (4e8 rows, about 600 GB; 8e8 steps)
       {"run spar-ice --out " + out.string() + " --set duration=4e4 --set output-interval=1e-4 --set domain-width=8 "
        "--set upstream-length=3", "GB free under"},
