@@ -9,11 +9,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
-icebond="${1:-${ICEBOND:-$repo/build/icebond}}"
-icebond="$(cd "$(dirname "$icebond")" && pwd)/$(basename "$icebond")"
-snakemake="${SNAKEMAKE:-$(command -v snakemake || true)}"
-[ -n "$snakemake" ] || { echo "FAIL: snakemake not found (scripts/deps.sh installs Debian's snakemake)"; exit 1; }
-[ -x "$icebond" ] || { echo "FAIL: no IceBond binary at $icebond"; exit 1; }
+source "$repo/workflows/test_common.sh" "$@"
 work="$(mktemp -d)"
 [ "${KEEP:-0}" = 1 ] && echo "kept: $work" || trap 'rm -rf "$work"' EXIT
 run() { "$snakemake" -s "$here/Snakefile" -d "$work" --cores 2 --configfile "$here/config/tiny.yaml" \
