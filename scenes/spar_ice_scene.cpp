@@ -303,7 +303,8 @@ void SparIceScene::build(const RunContext& ctx) {
   const double d = m_domain.diameter, r = 0.5 * d, rowPitch = d * std::sqrt(3.0) / 2.0;
 
   btx::IceWorldConfig wc;
-  if (p.getReal("dt") > 0 && p.isSet("dt-fraction"))
+  // (scene.ini lists every key, so a rerun or resume sets dt-fraction too: only a changed one conflicts)
+  if (p.getReal("dt") > 0 && p.getReal("dt-fraction") != ice::kStableStepFraction)
     throw ParameterError("parameter 'dt-fraction' = " + formatShortest(p.getReal("dt-fraction")) +
                          " applies to the derived step only, but 'dt' = " + formatShortest(p.getReal("dt")) +
                          " s is given: set one of them");
