@@ -435,7 +435,13 @@ void SparIceScene::build(const RunContext& ctx) {
   }
   const double dt = m_world->config().timeStep;
   // a given dt against the computed limit: the undamped lattice blows up at 1.0 of it (docs/bonds.md)
-  if (p.getReal("dt") > 0) checkLatticeTimeStep(dt, m_stabilityLimit, m_log);
+  if (p.getReal("dt") > 0) {
+    checkLatticeTimeStep(dt, m_stabilityLimit, m_log);
+  } else if (p.getReal("dt-fraction") > ice::kStableStepFraction && m_log) {
+    *m_log << "warning: parameter 'dt-fraction' = " << p.getReal("dt-fraction") << " is above the advised "
+           << ice::kStableStepFraction << " of the bonded lattice's stability limit: contacts and fast spins have "
+           << "little margin\n";
+  }
   checkStepCount(m_duration, dt);
   if (m_duration < dt)
     throw ParameterError("parameter 'duration' = " + std::to_string(m_duration) + " s is shorter than one time step dt = " +

@@ -194,3 +194,25 @@ TEST(SparIce, LoadsUpToTheFirstFailuresConvergeInTheTimeStep) {
   EXPECT_EQ(b.back().broken, a.back().broken);
   fs::remove_all(dir);
 }
+
+// dt-fraction: the derived step is at most that fraction of the lattice limit and within one step per
+// output interval of it; above the default 0.5 the log warns by the key's name.
+TEST(SparIce, DtFractionSetsTheDerivedStepAndWarnsAboveTheDefault) {
+  const fs::path dir = fs::temp_directory_path() / ("icebond_spar_dtf_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  for (const double fraction : {0.25, 0.8}) {
+    std::ostringstream f;
+    f << fraction;
+    const auto r = icebond::testing::runCli("run spar-ice --out " + (dir / f.str()).string() +
+                                            " --threads 1 --set domain-width=8 upstream-length=3 duration=0.02"
+                                            " --set dt-fraction=" + f.str());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const double dt = iniValue(dir / f.str() / "scene.ini", "derived: dt");
+    const double limit = iniValue(dir / f.str() / "scene.ini", "derived: stability-limit");
+    ASSERT_GT(limit, 0.0);
+    EXPECT_LE(dt / limit, fraction * (1 + 1e-12));
+    EXPECT_GT(dt / limit, 0.95 * fraction);  // 0.01 s output interval: more than 20 steps each
+    EXPECT_EQ(r.output.find("warning: parameter 'dt-fraction'") != std::string::npos, fraction > 0.5) << r.output;
+  }
+  fs::remove_all(dir);
+}
