@@ -4,7 +4,6 @@
 
 #include "hydro/morison_drag.h"
 
-#include "hydro/axisymmetric_radiation.h"
 #include "hydro/hydrostatics.h"
 
 #include <Eigen/Eigenvalues>
@@ -300,13 +299,7 @@ FloaterDefinition arcticSparFloaterDefinition(const CoupledArcticSparDesign& c, 
 }
 
 hydro::Matrix6d bemAddedMass(const FloaterDefinition& f, double omega) {
-  hydro::AxisymmetricRadiationOptions o;
-  o.waterDensity = f.water.density;
-  o.gravity = f.water.gravity;
-  o.waterDepth = f.waterDepth;
-  o.panelSize = f.bemPanelSize;
-  o.waterlinePanelSize = f.bemWaterlinePanelSize;
-  return hydro::AxisymmetricRadiationSolver(hydro::wettedMeridian(f.profile), o).solve({omega}).addedMass.front();
+  return hydro::AxisymmetricRadiationSolver(hydro::wettedMeridian(f.profile), bemOptions(f)).solve({omega}).addedMass.front();
 }
 
 void writeArcticSparFloater(const std::filesystem::path& dir, const ArcticSparInputs& hullInputs,

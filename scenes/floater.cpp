@@ -366,6 +366,16 @@ void writeFloaterFile(const FloaterDefinition& d, const fs::path& file, const st
   if (!out) throw ParameterError("floater: writing '" + file.string() + "' failed");
 }
 
+hydro::AxisymmetricRadiationOptions bemOptions(const FloaterDefinition& d) {
+  hydro::AxisymmetricRadiationOptions o;
+  o.waterDensity = d.water.density;
+  o.gravity = d.water.gravity;
+  o.waterDepth = d.waterDepth;
+  o.panelSize = d.bemPanelSize;
+  o.waterlinePanelSize = d.bemWaterlinePanelSize;
+  return o;
+}
+
 FloaterModel prepareFloater(const FloaterDefinition& d) {
   d.validate();
   FloaterModel m;
@@ -388,12 +398,7 @@ FloaterModel prepareFloater(const FloaterDefinition& d) {
     // A(w), B(w), A(0), A_inf of the wetted profile, then the same path as a WAMIT .1 file
     const auto start = std::chrono::steady_clock::now();
     const std::string at = "floater '" + d.name + "' (" + d.file.string() + "): ";
-    hydro::AxisymmetricRadiationOptions o;
-    o.waterDensity = rho;
-    o.gravity = g;
-    o.waterDepth = d.waterDepth;
-    o.panelSize = d.bemPanelSize;
-    o.waterlinePanelSize = d.bemWaterlinePanelSize;
+    const hydro::AxisymmetricRadiationOptions o = bemOptions(d);
     // one thread for Eigen's products: the matrices are small (about 100-500 panels), and with OpenMP threads
     // on a busy machine the set-up of the Arctic Spar took 23 s instead of 0.5 s (measured, 2 shared cores)
     struct OneEigenThread {

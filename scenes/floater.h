@@ -32,6 +32,7 @@
 
 #include "bullet_ext/hull_body.h"
 #include "hydro/added_mass.h"
+#include "hydro/axisymmetric_radiation.h"
 #include "hydro/hull_dynamics.h"
 #include "hydro/hull_profile.h"
 #include "hydro/hydrostatics.h"
@@ -121,6 +122,8 @@ struct FloaterModel {
 // Reads the WAMIT and MoorDyn files (or computes the BEM coefficients), runs the checks (ParameterError when
 // one fails and is an error).
 FloaterModel prepareFloater(const FloaterDefinition& definition);
+// The radiation BEM's options of a definition: its water, depth and panel sizes (hydrodynamics.model = bem).
+hydro::AxisymmetricRadiationOptions bemOptions(const FloaterDefinition& definition);
 
 struct FloaterLoadOptions {
   bool nonlinearHydrostatics = false;  // exact submerged volume instead of the linear matrix
