@@ -39,8 +39,6 @@
 #include "scenes/scene_snapshots.h"
 #include "scenes/scene_common.h"
 #include "scenes/spar_ice_scene.h"
-
-#include "common/decimal.h"
 #include "scenes/stepped_scene.h"
 
 namespace icebond::scenes {

@@ -191,10 +191,8 @@ TEST(FuzzParsers, WamitRadiationAndHydrostatics) {
   fuzz("wamit-1", slurp(oc3 / "Spar.1"), d / "s.1", [](const fs::path& f) { hydro::readWamitRadiation(f); });
   fuzz("wamit-hst", slurp(oc3 / "Spar.hst"), d / "s.hst", [](const fs::path& f) { hydro::readWamitHydrostatics(f); });
   // .3: the first 4 periods' lines (888 of 22,200) keep the mutations fast
-  std::string x3 = slurp(oc3 / "Spar.3");
-  std::size_t cut = 0;
-  for (int line = 0; line < 888; ++line) cut = x3.find('\n', cut) + 1;
-  x3.resize(cut);
+  const std::string x3 = firstPeriods(slurp(oc3 / "Spar.3"), 4);
+  ASSERT_EQ(std::count(x3.begin(), x3.end(), '\n'), 888);
   fuzz("wamit-3", x3, d / "s.3", [](const fs::path& f) { hydro::readWamitExcitation(f); });
   // short seeds: A0, A-infinity and three periods of the .1; three periods and two headings of the .3
   const std::string x1Short = firstPeriods(slurp(oc3 / "Spar.1"), 5), x3Short = firstPeriods(x3, 3, 2);

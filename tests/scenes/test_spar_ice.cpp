@@ -26,6 +26,31 @@ std::vector<std::string> split(const std::string& s) {
   while (std::getline(ss, item, ',')) out.push_back(item);
   return out;
 }
+// timeseries.csv's header: column name -> index
+std::map<std::string, std::size_t> columnsOf(const std::string& headerLine) {
+  const auto header = split(headerLine);
+  std::map<std::string, std::size_t> col;
+  for (std::size_t k = 0; k < header.size(); ++k) col[header[k]] = k;
+  return col;
+}
+
+struct LoadSample {
+  double time, fx, fz;
+  int broken, contacts;
+};
+std::vector<LoadSample> readLoads(const fs::path& csvFile) {
+  std::ifstream csv(csvFile);
+  std::string line;
+  std::getline(csv, line);
+  const auto col = columnsOf(line);
+  std::vector<LoadSample> out;
+  while (std::getline(csv, line)) {
+    const auto v = split(line);
+    out.push_back({std::stod(v[col.at("time_s")]), std::stod(v[col.at("ice_Fx_N")]), std::stod(v[col.at("ice_Fz_N")]),
+                   int(std::stod(v[col.at("broken_bonds")])), int(std::stod(v[col.at("hull_contacts")]))});
+  }
+  return out;
+}
 }  // namespace
 
 TEST(SparIce, FirstContactTimeAndConsistentOutputs) {
@@ -39,21 +64,24 @@ TEST(SparIce, FirstContactTimeAndConsistentOutputs) {
                           " --set floater=design --set mooring=spring --set ice-gap=" + std::to_string(gap) +
                           " --set ice-speed=" + std::to_string(speed) + " -q > " + (out.string() + ".log") + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out.string() << ".log";
-  std::ifstream csv(out / "timeseries.csv");
   std::string line;
-  std::getline(csv, line);
-  const auto header = split(line);
-  std::map<std::string, std::size_t> col;
-  for (std::size_t k = 0; k < header.size(); ++k) col[header[k]] = k;
+  {
+    std::ifstream csv(out / "timeseries.csv");
+    std::getline(csv, line);
+  }
+  const auto col = columnsOf(line);
   for (const char* c : {"time_s", "ice_Fx_N", "ice_Fz_N", "ice_My_Nm", "surge_m", "pitch_deg", "broken_bonds",
                         "hull_contacts"})
     ASSERT_TRUE(col.count(c)) << c;
-  double firstContact = -1, lastBroken = 0;
-  while (std::getline(csv, line)) {
-    const auto v = split(line);
-    if (firstContact < 0 && std::stod(v[col["hull_contacts"]]) > 0) firstContact = std::stod(v[col["time_s"]]);
-    lastBroken = std::stod(v[col["broken_bonds"]]);
-  }
+  const auto loads = readLoads(out / "timeseries.csv");
+  ASSERT_FALSE(loads.empty());
+  double firstContact = -1;
+  for (const LoadSample& s : loads)
+    if (s.contacts > 0) {
+      firstContact = s.time;
+      break;
+    }
+  const double lastBroken = loads.back().broken;
   const double expected = gap / (speed * std::sin(40.0 * M_PI / 180.0));
   ASSERT_GT(firstContact, 0) << "the ice never reached the hull";
   EXPECT_NEAR(firstContact, expected, 0.05 * expected + 0.0005) << "first contact vs clearance / (v sin 40)";
@@ -115,27 +143,6 @@ TEST(SparIce, MacroPropertiesGiveTheCalibratedBondsAndConflictWithMicroKeys) {
   fs::remove_all(dir);
 }
 
-namespace {
-struct LoadSample {
-  double time, fx, fz;
-  int broken, contacts;
-};
-std::vector<LoadSample> readLoads(const fs::path& csvFile) {
-  std::ifstream csv(csvFile);
-  std::string line;
-  std::getline(csv, line);
-  const auto header = split(line);
-  std::map<std::string, std::size_t> col;
-  for (std::size_t k = 0; k < header.size(); ++k) col[header[k]] = k;
-  std::vector<LoadSample> out;
-  while (std::getline(csv, line)) {
-    const auto v = split(line);
-    out.push_back({std::stod(v[col.at("time_s")]), std::stod(v[col.at("ice_Fx_N")]), std::stod(v[col.at("ice_Fz_N")]),
-                   int(std::stod(v[col.at("broken_bonds")])), int(std::stod(v[col.at("hull_contacts")]))});
-  }
-  return out;
-}
-}  // namespace
 
 // The speed issue's "the physics does not move with dt", where one run can answer it: a small sheet
 // pushed onto the cone at the derived dt (0.5 x the lattice limit) and at dt/2, from the first contact
@@ -164,28 +171,35 @@ TEST(SparIce, LoadsUpToTheFirstFailuresConvergeInTheTimeStep) {
   ASSERT_EQ(r.code, 0) << r.output;
   const auto a = readLoads(dir / "dt" / "timeseries.csv"), b = readLoads(dir / "half" / "timeseries.csv");
   ASSERT_EQ(a.size(), b.size());
-  double meanA[2] = {0, 0}, meanB[2] = {0, 0}, maxA[2] = {0, 0}, maxB[2] = {0, 0};
-  int n = 0;
-  for (const auto& s : a) {
-    if (s.contacts == 0) continue;
-    ++n;
-    meanA[0] += s.fx; meanA[1] += s.fz;
-    maxA[0] = std::max(maxA[0], s.fx); maxA[1] = std::max(maxA[1], s.fz);
-  }
-  for (const auto& s : b) {
-    if (s.contacts == 0) continue;
-    meanB[0] += s.fx; meanB[1] += s.fz;
-    maxB[0] = std::max(maxB[0], s.fx); maxB[1] = std::max(maxB[1], s.fz);
-  }
-  ASSERT_GT(n, 50) << "the sheet must be on the cone for most of the window";
+  // mean and maximum of Fx, Fz over the samples with the ice on the cone
+  struct Window {
+    double mean[2] = {0, 0}, max[2] = {0, 0};
+    int samples = 0;
+  };
+  auto onCone = [](const std::vector<LoadSample>& run) {
+    Window w;
+    for (const LoadSample& s : run) {
+      if (s.contacts == 0) continue;
+      ++w.samples;
+      const double f[2] = {s.fx, s.fz};
+      for (int c = 0; c < 2; ++c) {
+        w.mean[c] += f[c];
+        w.max[c] = std::max(w.max[c], f[c]);
+      }
+    }
+    for (double& m : w.mean) m /= std::max(w.samples, 1);
+    return w;
+  };
+  const Window wa = onCone(a), wb = onCone(b);
+  ASSERT_GT(wa.samples, 50) << "the sheet must be on the cone for most of the window";
   ASSERT_GT(a.back().broken, 0) << "the window must hold failures";
   for (int c = 0; c < 2; ++c) {
-    EXPECT_NEAR(meanB[c] / meanA[c], 1.0, 0.02) << (c ? "Fz" : "Fx") << " window mean";
-    EXPECT_NEAR(maxB[c] / maxA[c], 1.0, 0.02) << (c ? "Fz" : "Fx") << " window maximum";
+    EXPECT_NEAR(wb.mean[c] / wa.mean[c], 1.0, 0.02) << (c ? "Fz" : "Fx") << " window mean";
+    EXPECT_NEAR(wb.max[c] / wa.max[c], 1.0, 0.02) << (c ? "Fz" : "Fx") << " window maximum";
   }
   for (std::size_t k = 0; k < a.size(); ++k) {
-    EXPECT_NEAR(b[k].fx, a[k].fx, 0.02 * maxA[0]) << "t = " << a[k].time;
-    EXPECT_NEAR(b[k].fz, a[k].fz, 0.02 * maxA[1]) << "t = " << a[k].time;
+    EXPECT_NEAR(b[k].fx, a[k].fx, 0.02 * wa.max[0]) << "t = " << a[k].time;
+    EXPECT_NEAR(b[k].fz, a[k].fz, 0.02 * wa.max[1]) << "t = " << a[k].time;
     // the same failures within one sample (an event can fall either side of a sample boundary)
     const int lo = a[k == 0 ? 0 : k - 1].broken, hi = a[std::min(k + 1, a.size() - 1)].broken;
     EXPECT_TRUE(b[k].broken >= lo && b[k].broken <= hi) << "t = " << a[k].time << ": " << b[k].broken << " broken at dt/2, "
