@@ -1,5 +1,6 @@
 #pragma once
 // A batch of touching particle pairs for the contact kernel (ParticleSystem::contactRows).
+#include <cstddef>
 #include <cstdint>
 
 namespace icebond::ice {
@@ -11,16 +12,17 @@ namespace icebond::ice {
 // cycles on its own chain of roots). Sums then go to the particles one lane at a time, in pair order.
 constexpr int kPairBatchSize = 16;
 struct alignas(64) PairBatch {
-  int count = 0;
   std::uint32_t pair[kPairBatchSize], first[kPairBatchSize], second[kPairBatchSize];
-  // in: separation x_i - x_j, radii, masses, velocities, spring, pair material
-  double dx[kPairBatchSize], dy[kPairBatchSize], dz[kPairBatchSize], dist2[kPairBatchSize];
+  // in: separation x_i - x_j, radii, masses, velocities, spring, pair material. Every lane array
+  // starts on a 64-byte boundary: with one int in front of them they sat 8 bytes off, and the
+  // compiler peeled three lanes of every pass into scalar and 2-lane code to reach alignment
+  // (40 % of the kernel's samples were in that code)
+  alignas(64) double dx[kPairBatchSize], dy[kPairBatchSize], dz[kPairBatchSize], dist2[kPairBatchSize];
   double ri[kPairBatchSize], rj[kPairBatchSize], mi[kPairBatchSize], mj[kPairBatchSize];
   double vix[kPairBatchSize], viy[kPairBatchSize], viz[kPairBatchSize], wix[kPairBatchSize], wiy[kPairBatchSize], wiz[kPairBatchSize];
   double vjx[kPairBatchSize], vjy[kPairBatchSize], vjz[kPairBatchSize], wjx[kPairBatchSize], wjy[kPairBatchSize], wjz[kPairBatchSize];
   double sx[kPairBatchSize], sy[kPairBatchSize], sz[kPairBatchSize];
   double young[kPairBatchSize], shear[kPairBatchSize], beta[kPairBatchSize], friction[kPairBatchSize], shearRoot[kPairBatchSize];
-  double normalForceFloor = 0.0;  // the system's (one restitution model per system): HertzPairMaterial
   // between passes
   double nx[kPairBatchSize], ny[kPairBatchSize], nz[kPairBatchSize], overlap[kPairBatchSize], armI[kPairBatchSize], armJ[kPairBatchSize];
   double effR[kPairBatchSize], effM[kPairBatchSize];
@@ -28,7 +30,11 @@ struct alignas(64) PairBatch {
   // out: force on i, torques on i and j
   double fx[kPairBatchSize], fy[kPairBatchSize], fz[kPairBatchSize];
   double tix[kPairBatchSize], tiy[kPairBatchSize], tiz[kPairBatchSize], tjx[kPairBatchSize], tjy[kPairBatchSize], tjz[kPairBatchSize];
+  double normalForceFloor = 0.0;  // the system's (one restitution model per system): HertzPairMaterial
+  int count = 0;
 };
+static_assert(offsetof(PairBatch, dx) % 64 == 0 && sizeof(double) * kPairBatchSize % 64 == 0,
+              "the lane arrays must start on 64-byte boundaries (whole vectors, no peeled lanes)");
 
 // Evaluates lanes [0, count): forces, torques and updated springs. Uses AVX2 (4 lanes per
 // instruction) when the CPU has it, SSE2 (2 lanes) otherwise; both perform the same IEEE
