@@ -75,8 +75,11 @@ void evaluatePairBatchGeneric(PairBatch& batch, double dt) { evaluate(batch, dt)
 
 ICEBOND_AVX2_TARGET void evaluatePairBatchAvx2(PairBatch& batch, double dt) { evaluate(batch, dt); }
 
+ICEBOND_AVX512_TARGET void evaluatePairBatchAvx512(PairBatch& batch, double dt) { evaluate(batch, dt); }
+
 void evaluatePairBatch(PairBatch& batch, double dt) {
-  if (cpuHasAvx2()) evaluatePairBatchAvx2(batch, dt);
+  if (cpuHasAvx512()) evaluatePairBatchAvx512(batch, dt);
+  else if (cpuHasAvx2()) evaluatePairBatchAvx2(batch, dt);
   else evaluatePairBatchGeneric(batch, dt);
 }
 

@@ -125,14 +125,14 @@ TEST(PairKernel, ThreadChunksAcrossAPeriodicSeamMatchSingleContactLaw) {
   compareWithReference(16, 2, 8000, true);
 }
 
-// The AVX2 and the generic (SSE2) builds of the batch evaluation perform the same IEEE operations
-// lane by lane, so they must agree bitwise: runs on one machine do not depend on which one the
-// CPU picks.
-TEST(PairKernel, Avx2AndGenericBatchesAgreeBitwise) {
+// The AVX-512, AVX2 and generic (SSE2) builds of the batch evaluation perform the same IEEE
+// operations lane by lane, so they must agree bitwise: results do not depend on which one the CPU
+// picks. Counts below, at and above each build's vector width, and a full batch.
+TEST(PairKernel, WideAndGenericBatchesAgreeBitwise) {
   if (!cpuHasAvx2()) GTEST_SKIP() << "this CPU has no AVX2";
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int count : {1, 3, 4, 7, kPairBatchSize}) {
+  for (int count : {1, 3, 4, 7, 8, 9, 15, kPairBatchSize}) {
     PairBatch a;
     a.count = count;
     for (int l = 0; l < count; ++l) {
@@ -149,14 +149,31 @@ TEST(PairKernel, Avx2AndGenericBatchesAgreeBitwise) {
       a.young[l] = 2.2e9; a.shear[l] = 0.85e9; a.beta[l] = -0.59; a.friction[l] = 0.3 + 0.2 * u(rng);
       a.shearRoot[l] = std::sqrt(4.0 * 0.85 / 2.2);
     }
-    PairBatch b = a;
+    PairBatch b = a, c = a;
     evaluatePairBatchGeneric(a, 5e-5);
     evaluatePairBatchAvx2(b, 5e-5);
+    const bool wide = cpuHasAvx512();
+    if (wide) evaluatePairBatchAvx512(c, 5e-5);
+    int sliding = 0, loaded = 0;
     for (int l = 0; l < count; ++l) {
-      ASSERT_TRUE(std::isfinite(a.fx[l]) && a.fx[l] != 0.0);
-      EXPECT_EQ(a.fx[l], b.fx[l]); EXPECT_EQ(a.fy[l], b.fy[l]); EXPECT_EQ(a.fz[l], b.fz[l]);
-      EXPECT_EQ(a.tix[l], b.tix[l]); EXPECT_EQ(a.tjz[l], b.tjz[l]);
-      EXPECT_EQ(a.sx[l], b.sx[l]); EXPECT_EQ(a.sy[l], b.sy[l]); EXPECT_EQ(a.sz[l], b.sz[l]);
+      ASSERT_TRUE(std::isfinite(a.fx[l]) && std::isfinite(a.sx[l]));
+      loaded += a.fx[l] != 0.0;  // (a lane that separates fast enough has no force)
+      for (const PairBatch* other : {&b, &c}) {
+        if (other == &c && !wide) continue;
+        EXPECT_EQ(a.fx[l], other->fx[l]); EXPECT_EQ(a.fy[l], other->fy[l]); EXPECT_EQ(a.fz[l], other->fz[l]);
+        EXPECT_EQ(a.tix[l], other->tix[l]); EXPECT_EQ(a.tiy[l], other->tiy[l]); EXPECT_EQ(a.tiz[l], other->tiz[l]);
+        EXPECT_EQ(a.tjx[l], other->tjx[l]); EXPECT_EQ(a.tjy[l], other->tjy[l]); EXPECT_EQ(a.tjz[l], other->tjz[l]);
+        EXPECT_EQ(a.sx[l], other->sx[l]); EXPECT_EQ(a.sy[l], other->sy[l]); EXPECT_EQ(a.sz[l], other->sz[l]);
+      }
+      // a lane slides when its tangential force sits on the Coulomb cone
+      const double fn = a.fx[l] * a.nx[l] + a.fy[l] * a.ny[l] + a.fz[l] * a.nz[l];
+      const Eigen::Vector3d ft = Eigen::Vector3d(a.fx[l], a.fy[l], a.fz[l]) - fn * Eigen::Vector3d(a.nx[l], a.ny[l], a.nz[l]);
+      if (std::abs(ft.norm() - a.friction[l] * std::abs(fn)) < 1e-9 * std::abs(fn)) ++sliding;
+    }
+    EXPECT_GT(loaded, count / 2);
+    if (count == kPairBatchSize) {
+      EXPECT_GT(sliding, 0) << "no lane on the Coulomb cap: the sliding branch is not compared";
+      EXPECT_LT(sliding, count) << "every lane slides: the sticking branch is not compared";
     }
   }
 }
