@@ -11,6 +11,7 @@
 #include "bullet_ext/bullet_eigen.h"
 #include "bullet_ext/shape_contact.h"
 #include "ice/chunked_force_sum.h"
+#include "ice/surface_contact_batch.h"
 #include "ice/validation.h"
 
 namespace icebond::btx {
@@ -278,28 +279,70 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
     IceBody::ThreadPart& part = b.parts[std::size_t(self)];
     Wrench wrench;
     std::size_t contacts = 0;
+    // Touching candidates go into a batch for the vectorised law (ice/surface_contact_batch.h); the
+    // loads are summed from it lane by lane, in candidate order, and through plain doubles: adding a
+    // law's result kept in Eigen's 3-vectors to force[i] and torque[i] stalled on store forwarding
+    // (two 8-byte stores read back as one 16-byte load), ~40 % of the scalar contact's samples.
+    ice::SurfaceContactBatch batch;
+    double* __restrict forces = reinterpret_cast<double*>(store.force.data());
+    double* __restrict torques = reinterpret_cast<double*>(store.torque.data());
+    auto flush = [&] {
+      ice::evaluateSurfaceContactBatch(batch, dt);
+      for (int l = 0; l < batch.count; ++l) {
+        const std::uint32_t i = batch.particle[l];
+        const double fx = batch.fx[l], fy = batch.fy[l], fz = batch.fz[l];
+        const double ax = batch.armx[l], ay = batch.army[l], az = batch.armz[l];
+        const double lx = batch.leverx[l], ly = batch.levery[l], lz = batch.leverz[l];
+        double* f = forces + 3 * std::size_t(i);
+        double* t = torques + 3 * std::size_t(i);
+        f[0] += fx;
+        f[1] += fy;
+        f[2] += fz;
+        t[0] += ay * fz - az * fy;  // arm x F
+        t[1] += az * fx - ax * fz;
+        t[2] += ax * fy - ay * fx;
+        wrench.force -= Eigen::Vector3d(fx, fy, fz);
+        wrench.torqueAboutCom += Eigen::Vector3d(lx, ly, lz).cross(-Eigen::Vector3d(fx, fy, fz));
+        part.current.particle.push_back(i);
+        part.current.leaf.push_back(batch.leaf[l]);
+        part.current.spring.emplace_back(batch.sx[l], batch.sy[l], batch.sz[l]);
+      }
+      batch.count = 0;
+    };
     for (std::uint32_t leafIndex = 0; leafIndex < b.leaves.size(); ++leafIndex) {
       const IceBody::PreparedLeaf& leaf = b.prepared[leafIndex];
       const Eigen::Vector3d pad = Eigen::Vector3d::Constant(reach);
-      // the contact of particle i, given its overlap and the unit normal from the shape to its centre
+      // the contact of particle i, given its overlap and the unit normal from the shape to its centre:
+      // the geometry and relative velocity here, the law and the loads in the batch
       auto touch = [&](std::uint32_t i, double overlap, const Eigen::Vector3d& normal) {
         const Eigen::Vector3d& centre = store.position[i];
         const double radius = store.radius[i];
-        Eigen::Vector3d spring = b.previousSpring(i, leafIndex);
+        const Eigen::Vector3d spring = b.previousSpring(i, leafIndex);
         const Eigen::Vector3d arm = -(radius - 0.5 * overlap) * normal;  // centre -> contact
         const Eigen::Vector3d point = centre + arm;
+        const Eigen::Vector3d lever = point - com;
         const Eigen::Vector3d vRel =
-            (store.velocity[i] + store.angularVelocity[i].cross(arm)) - (bodyV + bodyW.cross(point - com));
-        const ice::ContactOutput out = ice::hertzMindlinContact(b.pair[store.material[i]], radius, store.mass[i],
-                                                                overlap, normal, vRel, spring, dt);
-        store.force[i] += out.force;
-        store.torque[i] += arm.cross(out.force);
-        wrench.force -= out.force;
-        wrench.torqueAboutCom += (point - com).cross(-out.force);
-        part.current.particle.push_back(i);
-        part.current.leaf.push_back(leafIndex);
-        part.current.spring.push_back(spring);
+            (store.velocity[i] + store.angularVelocity[i].cross(arm)) - (bodyV + bodyW.cross(lever));
+        const ice::HertzPairMaterial& pm = b.pair[store.material[i]];
+        const int l = batch.count++;
+        batch.particle[l] = i;
+        batch.leaf[l] = leafIndex;
+        batch.overlap[l] = overlap;
+        batch.radius[l] = radius;
+        batch.mass[l] = store.mass[i];
+        batch.nx[l] = normal.x(); batch.ny[l] = normal.y(); batch.nz[l] = normal.z();
+        batch.vx[l] = vRel.x(); batch.vy[l] = vRel.y(); batch.vz[l] = vRel.z();
+        batch.sx[l] = spring.x(); batch.sy[l] = spring.y(); batch.sz[l] = spring.z();
+        batch.young[l] = pm.effectiveYoung;
+        batch.shear[l] = pm.effectiveShear;
+        batch.beta[l] = pm.beta;
+        batch.friction[l] = pm.friction;
+        batch.shearRoot[l] = pm.shearToNormalStiffnessRoot;
+        batch.normalFloor[l] = pm.normalForceFloor;
+        batch.armx[l] = arm.x(); batch.army[l] = arm.y(); batch.armz[l] = arm.z();
+        batch.leverx[l] = lever.x(); batch.levery[l] = lever.y(); batch.leverz[l] = lever.z();
         ++contacts;
+        if (batch.count == ice::kSurfaceContactBatchSize) flush();
       };
       // candidates in grid-cell order: a deterministic order that needs no sort; a particle is a
       // candidate of a leaf at most once
@@ -326,6 +369,7 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
         if (sc.touching) touch(i, sc.overlap, sc.normal);
       });
     }
+    if (batch.count > 0) flush();
     part.wrench = wrench;
     part.contacts = contacts;
     // every thread has read the previous step's history: forget it (every list, also those of
