@@ -24,6 +24,19 @@
 
 namespace icebond::ice {
 
+// Thread `self`'s share [begin, end) of items [0, n) in a team of `team`: the split of OpenMP's
+// schedule(static) without a chunk size as libgomp makes it (n / team each, the first n % team
+// threads one more). A loop that must touch the particles a static loop touched on the same core
+// (body contacts after the force sums, before integration) takes its share from here.
+struct ThreadShare {
+  long begin, end;
+};
+inline ThreadShare staticShare(long n, int self, int team) {
+  const long q = n / team, r = n % team;
+  const long begin = self * q + std::min<long>(self, r);
+  return {begin, begin + q + (self < r ? 1 : 0)};
+}
+
 class ChunkedForceSum {
  public:
   // Cuts items [0, count) into `threads` chunks of about equal weight, where weightBefore(k) is
@@ -70,6 +83,7 @@ class ChunkedForceSum {
   template <class Body>
   std::size_t run(std::vector<Eigen::Vector3d>& force, std::vector<Eigen::Vector3d>& torque, Body&& body) {
     const int threads = chunkCount();
+    const long n = long(force.size());
     std::size_t total = 0;
 #pragma omp parallel num_threads(threads) reduction(+ : total)
     {
@@ -80,25 +94,31 @@ class ChunkedForceSum {
 #endif
       for (int c = self; c < threads; c += team) {  // a smaller team than asked still covers every chunk
         Chunk& chunk = m_chunks[std::size_t(c)];
-        const std::uint32_t firstBlock = chunk.lo / kSumBlock;
-        for (std::size_t b = 0; b < chunk.touchedBlock.size(); ++b) {
-          if (!chunk.touchedBlock[b]) continue;
-          const std::uint32_t from = std::max(chunk.lo, (firstBlock + std::uint32_t(b)) * kSumBlock);
-          const std::uint32_t to = std::min(chunk.hi, (firstBlock + std::uint32_t(b) + 1) * kSumBlock);
+        forEachTouchedRange(chunk, chunk.lo, chunk.hi, [&](std::uint32_t from, std::uint32_t to) {
           std::fill(chunk.force.begin() + (from - chunk.lo), chunk.force.begin() + (to - chunk.lo), Eigen::Vector3d::Zero());
           std::fill(chunk.torque.begin() + (from - chunk.lo), chunk.torque.begin() + (to - chunk.lo), Eigen::Vector3d::Zero());
-        }
+        });
         total += body(chunk.begin, chunk.end, chunk.force.data(), chunk.torque.data(), chunk.lo);
       }
-    }
-    const long n = long(force.size());
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (long p = 0; p < n; ++p) {
+#pragma omp barrier
+      // the sums, each thread over its static share of the particles (integration's split): chunk by
+      // chunk, over the contiguous runs of touched blocks, so each particle gets its chunks' sums in
+      // chunk order as before (the same bits), with no per-particle tests in the loop
+      const ThreadShare share = staticShare(n, self, team);
+      double* __restrict f = reinterpret_cast<double*>(force.data());
+      double* __restrict t = reinterpret_cast<double*>(torque.data());
       for (const Chunk& chunk : m_chunks) {
-        if (std::uint32_t(p) < chunk.lo || std::uint32_t(p) >= chunk.hi) continue;
-        if (!chunk.touchedBlock[std::uint32_t(p) / kSumBlock - chunk.lo / kSumBlock]) continue;
-        force[p] += chunk.force[p - chunk.lo];
-        torque[p] += chunk.torque[p - chunk.lo];
+        const std::uint32_t from = std::max(chunk.lo, std::uint32_t(share.begin));
+        const std::uint32_t to = std::min(chunk.hi, std::uint32_t(share.end));
+        if (from >= to) continue;
+        const double* cf = reinterpret_cast<const double*>(chunk.force.data()) - 3 * std::size_t(chunk.lo);
+        const double* ct = reinterpret_cast<const double*>(chunk.torque.data()) - 3 * std::size_t(chunk.lo);
+        forEachTouchedRange(chunk, from, to, [&](std::uint32_t a, std::uint32_t b) {
+          for (std::size_t k = 3 * std::size_t(a); k < 3 * std::size_t(b); ++k) {
+            f[k] += cf[k];
+            t[k] += ct[k];
+          }
+        });
       }
     }
     return total;
@@ -112,6 +132,24 @@ class ChunkedForceSum {
     std::vector<Eigen::Vector3d> force, torque;  // (hi - lo) partial sums
     std::vector<std::uint8_t> touchedBlock;      // per block of kSumBlock particles from lo / kSumBlock: written
   };
+  // Calls run(from, to) for the runs of touched blocks of `chunk` within [lo, hi) (lo, hi inside the
+  // chunk's range), in ascending order, adjacent touched blocks merged into one run.
+  template <class Run>
+  static void forEachTouchedRange(const Chunk& chunk, std::uint32_t lo, std::uint32_t hi, Run&& run) {
+    const std::uint32_t firstBlock = chunk.lo / kSumBlock;
+    std::uint32_t p = lo;
+    while (p < hi) {
+      std::uint32_t block = p / kSumBlock;
+      if (!chunk.touchedBlock[block - firstBlock]) {
+        p = (block + 1) * kSumBlock;
+        continue;
+      }
+      const std::uint32_t from = p;
+      while (block * kSumBlock < hi && chunk.touchedBlock[block - firstBlock]) ++block;
+      p = std::min(hi, block * kSumBlock);
+      run(from, p);
+    }
+  }
   std::vector<Chunk> m_chunks;
   std::vector<std::uint8_t> m_blockScratch;  // partition's touched blocks from particle 0
 };
@@ -125,19 +163,6 @@ inline int threadsFor(std::size_t items, std::size_t minItems) {
   (void)minItems;
   return 1;
 #endif
-}
-
-// Thread `self`'s share [begin, end) of items [0, n) in a team of `team`: the split of OpenMP's
-// schedule(static) without a chunk size as libgomp makes it (n / team each, the first n % team
-// threads one more). A loop that must touch the particles a static loop touched on the same core
-// (body contacts after the force sums, before integration) takes its share from here.
-struct ThreadShare {
-  long begin, end;
-};
-inline ThreadShare staticShare(long n, int self, int team) {
-  const long q = n / team, r = n % team;
-  const long begin = self * q + std::min<long>(self, r);
-  return {begin, begin + q + (self < r ? 1 : 0)};
 }
 
 }  // namespace icebond::ice
