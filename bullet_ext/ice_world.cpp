@@ -344,18 +344,22 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
         ++contacts;
         if (batch.count == ice::kSurfaceContactBatchSize) flush();
       };
-      // candidates in grid-cell order: a deterministic order that needs no sort; a particle is a
-      // candidate of a leaf at most once
       if (leaf.shape.kind == PreparedShape::Kind::Plane) {
-        // floors and sea beds, the commonest leaf: the distance itself is the cheapest test (the same
-        // operations as sphereVsShape's, so the same bits; its bounding box rejects nothing more)
-        m_particles.neighbors().forEachParticleNear(leaf.boxLo - pad, leaf.boxHi + pad, [&](std::uint32_t i) {
-          if (long(i) < share.begin || long(i) >= share.end) return;  // another thread's particle
-          const double overlap = store.radius[i] - planeSignedDistance(store.position[i], leaf.shape);
-          if (overlap > 0.0) touch(i, overlap, leaf.shape.planeNormal);
-        });
+        // floors and sea beds, the commonest leaf: the distance itself is the test (the same
+        // operations as sphereVsShape's, so the same bits), run over this thread's own particles in
+        // index order. Walking the grid cells near the plane instead made each thread visit every
+        // candidate of the team and drop the others' (the granular bed's floor per 1000 steps: 0.30
+        // -> 0.27 s on one thread, 0.170 -> 0.142 s on two). Only the order of the contacts changes,
+        // so each particle's load is the same; the body's wrench sums them in another order.
+        const double* __restrict radii = store.radius.data();
+        for (long i = share.begin; i < share.end; ++i) {
+          const double overlap = radii[i] - planeSignedDistance(store.position[std::size_t(i)], leaf.shape);
+          if (overlap > 0.0) touch(std::uint32_t(i), overlap, leaf.shape.planeNormal);
+        }
         continue;
       }
+      // other shapes: candidates in grid-cell order (a deterministic order that needs no sort); a
+      // particle is a candidate of a leaf at most once
       m_particles.neighbors().forEachParticleNear(leaf.boxLo - pad, leaf.boxHi + pad, [&](std::uint32_t i) {
         if (long(i) < share.begin || long(i) >= share.end) return;  // another thread's particle
         // the grid cells are coarse: most candidates miss the shape's bounding box by more than a radius
