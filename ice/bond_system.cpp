@@ -37,6 +37,15 @@ constexpr int kMinRowRun = 8;
   x[1] = b.x(); y[1] = b.y(); z[1] = b.z();
 #endif
 }
+// PeriodicBox::minimumImageAxis on lanes [0, count): the same shifts, as selects the compiler
+// vectorises
+[[gnu::always_inline]] inline void minimumImageLanes(double* d, int count, double length, double half) {
+#pragma omp simd
+  for (int l = 0; l < count; ++l) {
+    const double v = d[l];
+    d[l] = v > half ? v - length : (v < -half ? v + length : v);
+  }
+}
 }  // namespace
 
 BondSystem::BondSystem(BondSystemConfig config) : m_config(std::move(config)) {
@@ -160,51 +169,45 @@ std::size_t BondSystem::evaluateBonds(ParticleSystem& system, std::uint32_t acti
       flagIfFailed(b, beam ? BondFailureMode(int(batch.mode[l])) : assess(b, batch.shearMagnitude[l], batch.bendMagnitude[l]).mode);
     }
   };
-  // lanes' particle state: separation (PeriodicBox::minimumImage's operations), radii, velocities
-  const bool periodic = periodicX || periodicY;
-  auto gatherParticles = [&](int count, auto periodicBox) {
+  // lanes' particle state: separation, radii, velocities; two lanes at a time, then in a periodic
+  // box the minimum image over the lanes (PeriodicBox::minimumImageAxis's operations as selects, so
+  // the same values; it had made a periodic sheet's gather run one lane at a time, with branches)
+  const double halfX = 0.5 * lengthX, halfY = 0.5 * lengthY;
+  auto gatherParticles = [&](int count) {
     int l = 0;
-    if constexpr (!decltype(periodicBox)::value) {
-      for (; l + 2 <= count; l += 2) {
-        const std::uint32_t i0 = batch.first[l], j0 = batch.second[l];
-        const std::uint32_t i1 = batch.first[l + 1], j1 = batch.second[l + 1];
+    for (; l + 2 <= count; l += 2) {
+      const std::uint32_t i0 = batch.first[l], j0 = batch.second[l];
+      const std::uint32_t i1 = batch.first[l + 1], j1 = batch.second[l + 1];
 #ifdef __SSE2__
-        const __m128d pi0 = _mm_loadu_pd(position[i0].data()), pj0 = _mm_loadu_pd(position[j0].data());
-        const __m128d pi1 = _mm_loadu_pd(position[i1].data()), pj1 = _mm_loadu_pd(position[j1].data());
-        const __m128d s0 = _mm_sub_pd(pj0, pi0), s1 = _mm_sub_pd(pj1, pi1);
-        _mm_storeu_pd(batch.sx + l, _mm_unpacklo_pd(s0, s1));
-        _mm_storeu_pd(batch.sy + l, _mm_unpackhi_pd(s0, s1));
-        const __m128d zi = _mm_loadh_pd(_mm_load_sd(position[i0].data() + 2), position[i1].data() + 2);
-        const __m128d zj = _mm_loadh_pd(_mm_load_sd(position[j0].data() + 2), position[j1].data() + 2);
-        _mm_storeu_pd(batch.sz + l, _mm_sub_pd(zj, zi));
-        _mm_storeu_pd(batch.ri + l, _mm_loadh_pd(_mm_load_sd(radius + i0), radius + i1));
-        _mm_storeu_pd(batch.rj + l, _mm_loadh_pd(_mm_load_sd(radius + j0), radius + j1));
+      const __m128d pi0 = _mm_loadu_pd(position[i0].data()), pj0 = _mm_loadu_pd(position[j0].data());
+      const __m128d pi1 = _mm_loadu_pd(position[i1].data()), pj1 = _mm_loadu_pd(position[j1].data());
+      const __m128d s0 = _mm_sub_pd(pj0, pi0), s1 = _mm_sub_pd(pj1, pi1);
+      _mm_storeu_pd(batch.sx + l, _mm_unpacklo_pd(s0, s1));
+      _mm_storeu_pd(batch.sy + l, _mm_unpackhi_pd(s0, s1));
+      const __m128d zi = _mm_loadh_pd(_mm_load_sd(position[i0].data() + 2), position[i1].data() + 2);
+      const __m128d zj = _mm_loadh_pd(_mm_load_sd(position[j0].data() + 2), position[j1].data() + 2);
+      _mm_storeu_pd(batch.sz + l, _mm_sub_pd(zj, zi));
+      _mm_storeu_pd(batch.ri + l, _mm_loadh_pd(_mm_load_sd(radius + i0), radius + i1));
+      _mm_storeu_pd(batch.rj + l, _mm_loadh_pd(_mm_load_sd(radius + j0), radius + j1));
 #else
-        for (int k = 0; k < 2; ++k) {
-          const std::uint32_t i = k ? i1 : i0, j = k ? j1 : j0;
-          batch.sx[l + k] = position[j].x() - position[i].x();
-          batch.sy[l + k] = position[j].y() - position[i].y();
-          batch.sz[l + k] = position[j].z() - position[i].z();
-          batch.ri[l + k] = radius[i];
-          batch.rj[l + k] = radius[j];
-        }
-#endif
-        transposePair(velocity[i0], velocity[i1], batch.vix + l, batch.viy + l, batch.viz + l);
-        transposePair(velocity[j0], velocity[j1], batch.vjx + l, batch.vjy + l, batch.vjz + l);
-        transposePair(angularVelocity[i0], angularVelocity[i1], batch.wix + l, batch.wiy + l, batch.wiz + l);
-        transposePair(angularVelocity[j0], angularVelocity[j1], batch.wjx + l, batch.wjy + l, batch.wjz + l);
+      for (int k = 0; k < 2; ++k) {
+        const std::uint32_t i = k ? i1 : i0, j = k ? j1 : j0;
+        batch.sx[l + k] = position[j].x() - position[i].x();
+        batch.sy[l + k] = position[j].y() - position[i].y();
+        batch.sz[l + k] = position[j].z() - position[i].z();
+        batch.ri[l + k] = radius[i];
+        batch.rj[l + k] = radius[j];
       }
+#endif
+      transposePair(velocity[i0], velocity[i1], batch.vix + l, batch.viy + l, batch.viz + l);
+      transposePair(velocity[j0], velocity[j1], batch.vjx + l, batch.vjy + l, batch.vjz + l);
+      transposePair(angularVelocity[i0], angularVelocity[i1], batch.wix + l, batch.wiy + l, batch.wiz + l);
+      transposePair(angularVelocity[j0], angularVelocity[j1], batch.wjx + l, batch.wjy + l, batch.wjz + l);
     }
     for (; l < count; ++l) {
       const std::uint32_t i = batch.first[l], j = batch.second[l];
       const Eigen::Vector3d &pi = position[i], &pj = position[j];
-      double sx = pj.x() - pi.x(), sy = pj.y() - pi.y();
-      const double sz = pj.z() - pi.z();
-      if constexpr (decltype(periodicBox)::value) {
-        if (periodicX) PeriodicBox::minimumImageAxis(sx, lengthX, 0.5 * lengthX);
-        if (periodicY) PeriodicBox::minimumImageAxis(sy, lengthY, 0.5 * lengthY);
-      }
-      batch.sx[l] = sx; batch.sy[l] = sy; batch.sz[l] = sz;
+      batch.sx[l] = pj.x() - pi.x(); batch.sy[l] = pj.y() - pi.y(); batch.sz[l] = pj.z() - pi.z();
       batch.ri[l] = radius[i]; batch.rj[l] = radius[j];
       const Eigen::Vector3d &vi = velocity[i], &vj = velocity[j];
       const Eigen::Vector3d &wi = angularVelocity[i], &wj = angularVelocity[j];
@@ -213,6 +216,8 @@ std::size_t BondSystem::evaluateBonds(ParticleSystem& system, std::uint32_t acti
       batch.wix[l] = wi.x(); batch.wiy[l] = wi.y(); batch.wiz[l] = wi.z();
       batch.wjx[l] = wj.x(); batch.wjy[l] = wj.y(); batch.wjz[l] = wj.z();
     }
+    if (periodicX) minimumImageLanes(batch.sx, count, lengthX, halfX);
+    if (periodicY) minimumImageLanes(batch.sy, count, lengthY, halfY);
   };
   int count = 0;
   for (std::uint32_t a0 = activeBegin; a0 < activeEnd; a0 += std::uint32_t(count)) {
@@ -255,8 +260,7 @@ std::size_t BondSystem::evaluateBonds(ParticleSystem& system, std::uint32_t acti
     }
     if (!batch.uniformConstants)
       for (int l = 0; l < count; ++l) setLaneConstants(batch, l, lanes[constantsIndex[batch.bond[l]]]);
-    if (periodic) gatherParticles(count, std::true_type{});
-    else gatherParticles(count, std::false_type{});
+    gatherParticles(count);
     evaluateBondBatch(batch, state, dt);
     // any lane for the scalar law (needsScalar is +0.0 or 1.0: OR of the bit patterns)
     std::uint64_t anyScalar = 0;
