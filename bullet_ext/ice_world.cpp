@@ -323,22 +323,10 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
         const Eigen::Vector3d lever = point - com;
         const Eigen::Vector3d vRel =
             (store.velocity[i] + store.angularVelocity[i].cross(arm)) - (bodyV + bodyW.cross(lever));
-        const ice::HertzPairMaterial& pm = b.pair[store.material[i]];
         const int l = batch.count++;
         batch.particle[l] = i;
         batch.leaf[l] = leafIndex;
-        batch.overlap[l] = overlap;
-        batch.radius[l] = radius;
-        batch.mass[l] = store.mass[i];
-        batch.nx[l] = normal.x(); batch.ny[l] = normal.y(); batch.nz[l] = normal.z();
-        batch.vx[l] = vRel.x(); batch.vy[l] = vRel.y(); batch.vz[l] = vRel.z();
-        batch.sx[l] = spring.x(); batch.sy[l] = spring.y(); batch.sz[l] = spring.z();
-        batch.young[l] = pm.effectiveYoung;
-        batch.shear[l] = pm.effectiveShear;
-        batch.beta[l] = pm.beta;
-        batch.friction[l] = pm.friction;
-        batch.shearRoot[l] = pm.shearToNormalStiffnessRoot;
-        batch.normalFloor[l] = pm.normalForceFloor;
+        batch.setLaw(l, overlap, radius, store.mass[i], normal, vRel, spring, b.pair[store.material[i]]);
         batch.armx[l] = arm.x(); batch.army[l] = arm.y(); batch.armz[l] = arm.z();
         batch.leverx[l] = lever.x(); batch.levery[l] = lever.y(); batch.leverz[l] = lever.z();
         ++contacts;

@@ -158,9 +158,8 @@ ICEBOND_AVX512_TARGET void evaluateBondBatchAvx512(BondBatch& batch, const BondS
 }
 
 void evaluateBondBatch(BondBatch& batch, const BondStateLanes& state, double dt) {
-  if (cpuHasAvx512()) evaluateBondBatchAvx512(batch, state, dt);
-  else if (cpuHasAvx2()) evaluateBondBatchAvx2(batch, state, dt);
-  else evaluateBondBatchGeneric(batch, state, dt);
+  callWidestBuild<BondBatch&, const BondStateLanes&, double>(evaluateBondBatchAvx512, evaluateBondBatchAvx2,
+                                                             evaluateBondBatchGeneric, batch, state, dt);
 }
 void evaluateBondBatch(BondBatch& batch, double dt) { evaluateBondBatch(batch, ownStateLanes(batch), dt); }
 

@@ -34,4 +34,13 @@ inline bool cpuHasAvx512() {
 #endif
 }
 
+// Calls the widest of a kernel's three builds this CPU runs (the batched kernels' dispatch).
+template <class... Args>
+inline void callWidestBuild(void (*avx512)(Args...), void (*avx2)(Args...), void (*generic)(Args...),
+                            Args... args) {
+  if (cpuHasAvx512()) avx512(args...);
+  else if (cpuHasAvx2()) avx2(args...);
+  else generic(args...);
+}
+
 }  // namespace icebond::ice

@@ -55,18 +55,26 @@ struct HertzCoefficients {
   double kn = 0.0, kt = 0.0;          // [N/m]
   double gammaN = 0.0, gammaT = 0.0;  // [N s/m], >= 0 for e <= 1
 };
-[[gnu::always_inline]] inline HertzCoefficients hertzCoefficients(const HertzPairMaterial& pm, double effectiveRadius,
-                                                                 double effectiveMass, double overlap) {
+// (the pair material's four fields as plain doubles: the batched kernels keep them lane by lane)
+[[gnu::always_inline]] inline HertzCoefficients hertzCoefficients(double effectiveYoung, double effectiveShear, double beta,
+                                                                 double shearToNormalStiffnessRoot,
+                                                                 double effectiveRadius, double effectiveMass,
+                                                                 double overlap) {
   HertzCoefficients c;
   const double sqrtRd = std::sqrt(effectiveRadius * overlap);
-  const double sn = 2.0 * pm.effectiveYoung * sqrtRd;  // Sn [N/m]
-  c.kn = (4.0 / 3.0) * pm.effectiveYoung * sqrtRd;
-  c.kt = 8.0 * pm.effectiveShear * sqrtRd;  // kt = St [N/m]
+  const double sn = 2.0 * effectiveYoung * sqrtRd;  // Sn [N/m]
+  c.kn = (4.0 / 3.0) * effectiveYoung * sqrtRd;
+  c.kt = 8.0 * effectiveShear * sqrtRd;  // kt = St [N/m]
   constexpr double kDampFactor = 1.8257418583505538;  // 2 sqrt(5/6)
-  c.gammaN = -kDampFactor * pm.beta * std::sqrt(sn * effectiveMass);
+  c.gammaN = -kDampFactor * beta * std::sqrt(sn * effectiveMass);
   // sqrt(St m*) = sqrt(Sn m*) sqrt(St/Sn), and St/Sn = 4 G*/Y* is a constant of the pair
-  c.gammaT = c.gammaN * pm.shearToNormalStiffnessRoot;
+  c.gammaT = c.gammaN * shearToNormalStiffnessRoot;
   return c;
+}
+[[gnu::always_inline]] inline HertzCoefficients hertzCoefficients(const HertzPairMaterial& pm, double effectiveRadius,
+                                                                 double effectiveMass, double overlap) {
+  return hertzCoefficients(pm.effectiveYoung, pm.effectiveShear, pm.beta, pm.shearToNormalStiffnessRoot,
+                           effectiveRadius, effectiveMass, overlap);
 }
 
 // Part 2: forces from the coefficients, the geometry and the relative velocity of the contact

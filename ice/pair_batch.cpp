@@ -33,12 +33,7 @@ namespace {
   // pass 2: Hertz stiffness and damping
 #pragma omp simd
   for (int l = 0; l < count; ++l) {
-    HertzPairMaterial pm;
-    pm.effectiveYoung = b.young[l];
-    pm.effectiveShear = b.shear[l];
-    pm.beta = b.beta[l];
-    pm.shearToNormalStiffnessRoot = b.shearRoot[l];
-    const HertzCoefficients c = hertzCoefficients(pm, b.effR[l], b.effM[l], b.overlap[l]);
+    const HertzCoefficients c = hertzCoefficients(b.young[l], b.shear[l], b.beta[l], b.shearRoot[l], b.effR[l], b.effM[l], b.overlap[l]);
     b.kn[l] = c.kn;
     b.kt[l] = c.kt;
     b.gammaN[l] = c.gammaN;
@@ -78,9 +73,7 @@ ICEBOND_AVX2_TARGET void evaluatePairBatchAvx2(PairBatch& batch, double dt) { ev
 ICEBOND_AVX512_TARGET void evaluatePairBatchAvx512(PairBatch& batch, double dt) { evaluate(batch, dt); }
 
 void evaluatePairBatch(PairBatch& batch, double dt) {
-  if (cpuHasAvx512()) evaluatePairBatchAvx512(batch, dt);
-  else if (cpuHasAvx2()) evaluatePairBatchAvx2(batch, dt);
-  else evaluatePairBatchGeneric(batch, dt);
+  callWidestBuild<PairBatch&, double>(evaluatePairBatchAvx512, evaluatePairBatchAvx2, evaluatePairBatchGeneric, batch, dt);
 }
 
 }  // namespace icebond::ice

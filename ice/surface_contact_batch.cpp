@@ -12,12 +12,7 @@ namespace {
   // overlaps the lanes' chains of roots without passes over the batch in between
 #pragma omp simd
   for (int l = 0; l < count; ++l) {
-    HertzPairMaterial pm;
-    pm.effectiveYoung = b.young[l];
-    pm.effectiveShear = b.shear[l];
-    pm.beta = b.beta[l];
-    pm.shearToNormalStiffnessRoot = b.shearRoot[l];
-    const HertzCoefficients c = hertzCoefficients(pm, b.radius[l], b.mass[l], b.overlap[l]);
+    const HertzCoefficients c = hertzCoefficients(b.young[l], b.shear[l], b.beta[l], b.shearRoot[l], b.radius[l], b.mass[l], b.overlap[l]);
     double fx, fy, fz, fn, sliding;
     hertzMindlinForces(c, b.friction[l], b.normalFloor[l], b.overlap[l], b.nx[l], b.ny[l], b.nz[l], b.vx[l], b.vy[l],
                        b.vz[l], b.sx[l], b.sy[l], b.sz[l], dt, fx, fy, fz, fn, sliding);
@@ -38,9 +33,25 @@ ICEBOND_AVX512_TARGET void evaluateSurfaceContactBatchAvx512(SurfaceContactBatch
 }
 
 void evaluateSurfaceContactBatch(SurfaceContactBatch& batch, double dt) {
-  if (cpuHasAvx512()) evaluateSurfaceContactBatchAvx512(batch, dt);
-  else if (cpuHasAvx2()) evaluateSurfaceContactBatchAvx2(batch, dt);
-  else evaluateSurfaceContactBatchGeneric(batch, dt);
+  callWidestBuild<SurfaceContactBatch&, double>(evaluateSurfaceContactBatchAvx512, evaluateSurfaceContactBatchAvx2,
+                                                evaluateSurfaceContactBatchGeneric, batch, dt);
+}
+
+void SurfaceContactBatch::setLaw(int l, double sphereOverlap, double sphereRadius, double sphereMass,
+                                 const Eigen::Vector3d& normal, const Eigen::Vector3d& relativeVelocity,
+                                 const Eigen::Vector3d& spring, const HertzPairMaterial& pm) {
+  overlap[l] = sphereOverlap;
+  radius[l] = sphereRadius;
+  mass[l] = sphereMass;
+  nx[l] = normal.x(); ny[l] = normal.y(); nz[l] = normal.z();
+  vx[l] = relativeVelocity.x(); vy[l] = relativeVelocity.y(); vz[l] = relativeVelocity.z();
+  sx[l] = spring.x(); sy[l] = spring.y(); sz[l] = spring.z();
+  young[l] = pm.effectiveYoung;
+  shear[l] = pm.effectiveShear;
+  beta[l] = pm.beta;
+  friction[l] = pm.friction;
+  shearRoot[l] = pm.shearToNormalStiffnessRoot;
+  normalFloor[l] = pm.normalForceFloor;
 }
 
 }  // namespace icebond::ice

@@ -8,8 +8,11 @@
 // Each lane performs exactly the operations of hertzMindlinContact with R* = the sphere's radius and
 // m* = its mass (a body is infinitely stiff and heavy against a particle), so a lane's force and
 // spring are bitwise those of the scalar law (tested).
+#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+
+#include "ice/hertz_mindlin.h"
 
 namespace icebond::ice {
 
@@ -31,6 +34,10 @@ struct alignas(64) SurfaceContactBatch {
   // out: force on the sphere
   double fx[kSurfaceContactBatchSize], fy[kSurfaceContactBatchSize], fz[kSurfaceContactBatchSize];
   int count = 0;
+
+  // Lane l's inputs of the law (hertzMindlinContact's arguments with R* = radius, m* = mass).
+  void setLaw(int l, double sphereOverlap, double sphereRadius, double sphereMass, const Eigen::Vector3d& normal,
+              const Eigen::Vector3d& relativeVelocity, const Eigen::Vector3d& spring, const HertzPairMaterial& pm);
 };
 static_assert(offsetof(SurfaceContactBatch, overlap) % 64 == 0 && sizeof(double) * kSurfaceContactBatchSize % 64 == 0,
               "the lane arrays must start on 64-byte boundaries (whole vectors, no peeled lanes)");

@@ -40,18 +40,8 @@ TEST(SurfaceContactBatch, EveryBuildMatchesTheSingleContactLawBitwise) {
       const Eigen::Vector3d v(speed * u(rng), speed * u(rng), speed * u(rng));
       Eigen::Vector3d spring = (l % 4 == 0 ? 1e-3 : 1e-8) * Eigen::Vector3d(u(rng), u(rng), u(rng));
       spring -= spring.dot(normal) * normal;
-      batch.overlap[l] = 1e-4 * (1.5 + u(rng));
-      batch.radius[l] = 0.38 + 0.05 * u(rng);
-      batch.mass[l] = 900.0 * 4.0 / 3.0 * M_PI * std::pow(batch.radius[l], 3);
-      batch.nx[l] = normal.x(); batch.ny[l] = normal.y(); batch.nz[l] = normal.z();
-      batch.vx[l] = v.x(); batch.vy[l] = v.y(); batch.vz[l] = v.z();
-      batch.sx[l] = spring.x(); batch.sy[l] = spring.y(); batch.sz[l] = spring.z();
-      batch.young[l] = pm.effectiveYoung;
-      batch.shear[l] = pm.effectiveShear;
-      batch.beta[l] = pm.beta;
-      batch.friction[l] = pm.friction;
-      batch.shearRoot[l] = pm.shearToNormalStiffnessRoot;
-      batch.normalFloor[l] = pm.normalForceFloor;
+      const double overlap = 1e-4 * (1.5 + u(rng)), radius = 0.38 + 0.05 * u(rng);
+      batch.setLaw(l, overlap, radius, 900.0 * 4.0 / 3.0 * M_PI * std::pow(radius, 3), normal, v, spring, pm);
       expectedSpring[l] = spring;
       expected[l] = hertzMindlinContact(pm, batch.radius[l], batch.mass[l], batch.overlap[l], normal, v,
                                         expectedSpring[l], dt);
