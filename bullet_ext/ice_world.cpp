@@ -2,7 +2,6 @@
 
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
-#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
 
 #include <algorithm>
 #include <cmath>
@@ -69,7 +68,7 @@ struct IceWorld::IceBody {
   std::vector<ContactRef> firstContact;  // (particles) the particle's first contact of the previous step
   struct PreparedLeaf {
     PreparedShape shape;
-    Eigen::Vector3d boxLo, boxHi;  // the leaf's bounding box grown by the contact reach
+    Eigen::Vector3d boxLo, boxHi;  // the leaf's bounding box (not set for planes)
   };
   std::vector<PreparedLeaf> prepared;  // per leaf, this step (reused: no allocation in steady state)
 
@@ -121,18 +120,6 @@ void flattenShape(const btCollisionShape* shape, const btTransform& local,
   } else {
     out.emplace_back(shape, local);
   }
-}
-// Bullet gives a plane an infinite AABB; a plane whose normal is a coordinate axis is bounded
-// along that axis (floors, seabeds, walls), which keeps its candidates to the particles near it.
-void planeBounds(const btCollisionShape& shape, const btTransform& pose, btVector3& lo, btVector3& hi) {
-  const auto& plane = static_cast<const btStaticPlaneShape&>(shape);
-  const btVector3 n = pose.getBasis() * plane.getPlaneNormal().normalized();
-  const btVector3 point = pose * (plane.getPlaneNormal().normalized() * plane.getPlaneConstant());
-  for (int d = 0; d < 3; ++d)
-    if (std::abs(std::abs(n[d]) - 1.0) < 1e-12) {
-      lo[d] = n[d] > 0 ? -1e300 : point[d];  // the half-space behind the plane is solid
-      hi[d] = n[d] > 0 ? point[d] : 1e300;
-    }
 }
 }  // namespace
 
@@ -254,9 +241,9 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
     const IceBody::Leaf& leaf = b.leaves[leafIndex];
     IceBody::PreparedLeaf& p = b.prepared[leafIndex];
     p.shape = prepareShape(*leaf.shape, bodyPose * leaf.local);
+    if (p.shape.kind == PreparedShape::Kind::Plane) continue;  // a plane tests distance alone: no box
     btVector3 aabbMin, aabbMax;
     leaf.shape->getAabb(p.shape.pose, aabbMin, aabbMax);
-    if (leaf.shape->getShapeType() == STATIC_PLANE_PROXYTYPE) planeBounds(*leaf.shape, p.shape.pose, aabbMin, aabbMax);
     p.boxLo = toEigen(aabbMin);
     p.boxHi = toEigen(aabbMax);
   }
@@ -309,9 +296,9 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
       }
       batch.count = 0;
     };
+    const Eigen::Vector3d pad = Eigen::Vector3d::Constant(reach);  // a box grown by it holds every touching centre
     for (std::uint32_t leafIndex = 0; leafIndex < b.leaves.size(); ++leafIndex) {
       const IceBody::PreparedLeaf& leaf = b.prepared[leafIndex];
-      const Eigen::Vector3d pad = Eigen::Vector3d::Constant(reach);
       // the contact of particle i, given its overlap and the unit normal from the shape to its centre:
       // the geometry and relative velocity here, the law and the loads in the batch
       auto touch = [&](std::uint32_t i, double overlap, const Eigen::Vector3d& normal) {

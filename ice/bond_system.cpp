@@ -37,15 +37,6 @@ constexpr int kMinRowRun = 8;
   x[1] = b.x(); y[1] = b.y(); z[1] = b.z();
 #endif
 }
-// PeriodicBox::minimumImageAxis on lanes [0, count): the same shifts, as selects the compiler
-// vectorises
-[[gnu::always_inline]] inline void minimumImageLanes(double* d, int count, double length, double half) {
-#pragma omp simd
-  for (int l = 0; l < count; ++l) {
-    const double v = d[l];
-    d[l] = v > half ? v - length : (v < -half ? v + length : v);
-  }
-}
 }  // namespace
 
 BondSystem::BondSystem(BondSystemConfig config) : m_config(std::move(config)) {
@@ -216,8 +207,8 @@ std::size_t BondSystem::evaluateBonds(ParticleSystem& system, std::uint32_t acti
       batch.wix[l] = wi.x(); batch.wiy[l] = wi.y(); batch.wiz[l] = wi.z();
       batch.wjx[l] = wj.x(); batch.wjy[l] = wj.y(); batch.wjz[l] = wj.z();
     }
-    if (periodicX) minimumImageLanes(batch.sx, count, lengthX, halfX);
-    if (periodicY) minimumImageLanes(batch.sy, count, lengthY, halfY);
+    if (periodicX) PeriodicBox::minimumImageLanes(batch.sx, count, lengthX, halfX);
+    if (periodicY) PeriodicBox::minimumImageLanes(batch.sy, count, lengthY, halfY);
   };
   int count = 0;
   for (std::uint32_t a0 = activeBegin; a0 < activeEnd; a0 += std::uint32_t(count)) {

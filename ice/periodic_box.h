@@ -27,6 +27,15 @@ struct PeriodicBox {
     if (d > half) d -= length;
     else if (d < -half) d += length;
   }
+  // The same shift over lanes [0, count) of one component, as selects the compiler vectorises (the
+  // same values as minimumImageAxis lane by lane).
+  static void minimumImageLanes(double* d, int count, double length, double half) {
+#pragma omp simd
+    for (int l = 0; l < count; ++l) {
+      const double v = d[l];
+      d[l] = v > half ? v - length : (v < -half ? v + length : v);
+    }
+  }
 
   // Brings a position back into [lower, upper) along the periodic axes.
   void wrap(Eigen::Vector3d& p) const {
