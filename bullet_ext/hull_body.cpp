@@ -91,6 +91,19 @@ void HullBody::addLoad(std::unique_ptr<hydro::HullLoad> load) {
   m_loads.push_back(std::move(load));
 }
 
+hydro::Vector6d HullBody::restWrench(const hydro::Vector6d& position) const {
+  const hydro::HullState at = hydro::restState(position, m_dynamics.state().time);
+  hydro::Vector6d w = m_dynamics.weightWrench(at.pose);
+  for (const auto& l : m_loads) w += l->restWrench(at);
+  return w;
+}
+
+hydro::StaticEquilibrium HullBody::staticEquilibrium(const hydro::Vector6d& applied,
+                                                     const hydro::StaticEquilibriumOptions& options) const {
+  return hydro::solveStaticEquilibrium([this](const hydro::Vector6d& x) { return restWrench(x); }, applied,
+                                       m_dynamics.state().position, options);
+}
+
 std::vector<std::string> HullBody::loadColumns() const {
   std::vector<std::string> c;
   for (const auto& l : m_loads)

@@ -21,6 +21,7 @@
 #include "hydro/hull_dynamics.h"
 #include "hydro/hull_load.h"
 #include "hydro/hull_profile.h"
+#include "hydro/static_equilibrium.h"
 #include "ice/material.h"
 
 namespace icebond::btx {
@@ -73,6 +74,12 @@ class HullBody final : public StepParticipant {
   // Wrenches of the last step about the reference point, world axes [N, N m].
   const hydro::Vector6d& loadWrench() const { return m_loadWrench; }
   const hydro::Vector6d& iceWrench() const { return m_iceWrench; }
+  // The loads' rest wrenches plus the weight with the hull held at rest at `position` [N, N m].
+  hydro::Vector6d restWrench(const hydro::Vector6d& position) const;
+  // The position at which the hull rests under the constant `applied` wrench (about the reference point,
+  // world axes), from the current position (hydro/static_equilibrium.h).
+  hydro::StaticEquilibrium staticEquilibrium(const hydro::Vector6d& applied,
+                                             const hydro::StaticEquilibriumOptions& options = {}) const;
   // CSV columns of all loads (names with units) and their values.
   std::vector<std::string> loadColumns() const;
   void loadValues(std::vector<double>& out) const;

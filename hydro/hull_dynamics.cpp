@@ -118,9 +118,9 @@ Matrix6d HullDynamics::massMatrixWorld() const {
   return t * m_bodyMass * t.transpose();
 }
 
-Vector6d HullDynamics::weightWrench() const {
+Vector6d HullDynamics::weightWrench(const Eigen::Isometry3d& pose) const {
   const Eigen::Vector3d w = m_mass.mass * m_gravity;
-  const Eigen::Vector3d arm = m_state.pose.linear() * m_mass.centreOfGravity;
+  const Eigen::Vector3d arm = pose.linear() * m_mass.centreOfGravity;
   Vector6d out;
   out << w, arm.cross(w);
   return out;

@@ -53,7 +53,8 @@ class HullDynamics {
   // (M_rb + A_inf) in world axes at the current pose.
   Matrix6d massMatrixWorld() const;
   // Weight as a wrench about the reference point [N, N m].
-  Vector6d weightWrench() const;
+  Vector6d weightWrench() const { return weightWrench(m_state.pose); }
+  Vector6d weightWrench(const Eigen::Isometry3d& pose) const;  // with the hull at `pose`
   // Advances by dt under the summed external wrench (the weight is added here).
   void step(const Vector6d& externalWrench, double dt);
   const Vector6d& lastAcceleration() const { return m_acceleration; }

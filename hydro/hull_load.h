@@ -43,6 +43,10 @@ class HullLoad {
   virtual std::string name() const = 0;
   // Phase 7: the load at the start-of-step state [N, N m about the reference point, world axes].
   virtual Vector6d wrench(const HullState& state) = 0;
+  // The load on the hull held at rest at `atRest` (zero velocity, no motion history): what a static
+  // equilibrium balances (hydro/static_equilibrium.h). Default: none, for loads that act only on
+  // motion (drag, damping, radiation memory). Must not change the load's state.
+  virtual Vector6d restWrench(const HullState& atRest) const { (void)atRest; return Vector6d::Zero(); }
   // After the hull has been integrated over dt from `start` to `end`: advance own state
   // (line dynamics, velocity history). Default: stateless.
   virtual void advance(const HullState& start, const HullState& end, double dt) {

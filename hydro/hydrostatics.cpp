@@ -34,7 +34,7 @@ LinearHydrostatics LinearHydrostatics::fromProfile(const HullProfile& profile, c
   return LinearHydrostatics(buoyancyStiffness(profile, water), f0);
 }
 
-Vector6d LinearHydrostatics::wrench(const HullState& state) {
+Vector6d LinearHydrostatics::restWrench(const HullState& state) const {
   return m_restForce - m_stiffness * state.position;
 }
 
@@ -44,8 +44,12 @@ NonlinearBuoyancy::NonlinearBuoyancy(HullProfile profile, const WaterProperties&
 }
 
 Vector6d NonlinearBuoyancy::wrench(const HullState& state) {
+  m_lastVolume = m_profile.submerged(state.pose).volume;
+  return restWrench(state);
+}
+
+Vector6d NonlinearBuoyancy::restWrench(const HullState& state) const {
   const SubmergedVolume sub = m_profile.submerged(state.pose);
-  m_lastVolume = sub.volume;
   const Eigen::Vector3d force(0, 0, m_water.density * m_water.gravity * sub.volume);
   const Eigen::Vector3d arm = sub.centroid - state.pose.translation();
   Vector6d w;

@@ -32,7 +32,8 @@ class LinearHydrostatics final : public HullLoad {
   LinearHydrostatics(const Matrix6d& stiffness, const Vector6d& restForce, std::string label = "hydrostatics-linear");
   static LinearHydrostatics fromProfile(const HullProfile& profile, const WaterProperties& water);
   std::string name() const override { return m_label; }
-  Vector6d wrench(const HullState& state) override;
+  Vector6d wrench(const HullState& state) override { return restWrench(state); }
+  Vector6d restWrench(const HullState& state) const override;
   const Matrix6d& stiffness() const { return m_stiffness; }
   const Vector6d& restForce() const { return m_restForce; }
 
@@ -47,6 +48,7 @@ class NonlinearBuoyancy final : public HullLoad {
   NonlinearBuoyancy(HullProfile profile, const WaterProperties& water);
   std::string name() const override { return "hydrostatics-nonlinear"; }
   Vector6d wrench(const HullState& state) override;
+  Vector6d restWrench(const HullState& state) const override;
   std::vector<std::string> columns() const override { return {"submerged_volume_m3"}; }
   std::vector<double> values() const override { return {m_lastVolume}; }
 

@@ -11,7 +11,7 @@ ConstantForce::ConstantForce(const Eigen::Vector3d& force, const Eigen::Vector3d
     throw ParameterError("constant force: non-finite force or point");
 }
 
-Vector6d ConstantForce::wrench(const HullState& state) {
+Vector6d ConstantForce::restWrench(const HullState& state) const {
   const Eigen::Vector3d arm = state.pose.linear() * m_point;
   Vector6d w;
   w << m_force, arm.cross(m_force);
@@ -28,13 +28,18 @@ void LinearSpringOptions::validate() const {
 LinearSpring::LinearSpring(const LinearSpringOptions& options) : m_options(options) { m_options.validate(); }
 
 Vector6d LinearSpring::wrench(const HullState& state) {
+  const Vector6d w = restWrench(state);
+  m_lastFx = w(0);
+  return w;
+}
+
+Vector6d LinearSpring::restWrench(const HullState& state) const {
   const Eigen::Vector3d arm = state.pose.linear() * m_options.pointInHull;
   const Eigen::Vector3d p = state.pose.translation() + arm;
   const Eigen::Vector3d f = -m_options.stiffness.cwiseProduct(p - m_options.pointInHull);
   Vector6d w;
   w << f, arm.cross(f);
   w(5) -= m_options.yawStiffness * state.position(5);
-  m_lastFx = f.x();
   return w;
 }
 

@@ -15,7 +15,8 @@ class ConstantForce final : public HullLoad {
   ConstantForce(const Eigen::Vector3d& force, const Eigen::Vector3d& pointInHull = Eigen::Vector3d::Zero(),
                 std::string label = "constant-force");
   std::string name() const override { return m_label; }
-  Vector6d wrench(const HullState& state) override;
+  Vector6d wrench(const HullState& state) override { return restWrench(state); }
+  Vector6d restWrench(const HullState& state) const override;
 
  private:
   Eigen::Vector3d m_force;  // world [N]
@@ -38,6 +39,7 @@ class LinearSpring final : public HullLoad {
   explicit LinearSpring(const LinearSpringOptions& options);
   std::string name() const override { return "linear-spring"; }
   Vector6d wrench(const HullState& state) override;
+  Vector6d restWrench(const HullState& state) const override;
   std::vector<std::string> columns() const override { return {"spring_Fx_N"}; }
   std::vector<double> values() const override { return {m_lastFx}; }
 

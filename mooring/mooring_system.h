@@ -69,6 +69,8 @@ class MooringSystem : public hydro::HullLoad {
   // HullLoad
   std::string name() const override { return "mooring"; }
   Vector6d wrench(const HullState& state) override;
+  // at rest: the analytic catenaries at the pose (the static shape of either line model)
+  Vector6d restWrench(const HullState& atRest) const override { return staticWrench(atRest.pose); }
   void advance(const HullState& start, const HullState& end, double dt) override;
   std::vector<std::string> columns() const override;  // tension_line01_N ...
   std::vector<double> values() const override;

@@ -335,7 +335,7 @@ BondCalibrationRequest sheetCalibrationRequest(double thickness, int layers, dou
   FourPointBendingSetup& s = q.beam;
   s.thickness = thickness;
   s.layers = layers;
-  s.pinSpeed = 0.01;
+  s.pinSpeed = kCalibrationPinSpeed;
   s.bond.dampingRatio = 0.1;
   s.ice.poissonRatio = poissonRatio;
   s.bond.poissonRatio = poissonRatio;

@@ -114,9 +114,13 @@ void writeCalibrationIni(const BondCalibration& result, const BondCalibrationReq
                          const std::filesystem::path& file);
 
 // The request `icebond calibrate --flexural-strength S --elastic-modulus E --thickness H --layers W` makes
-// with every other option at its default (the default beam, pin speed 0.01 m/s, bond damping 0.1,
+// with every other option at its default (the default beam, pin speed kCalibrationPinSpeed, bond damping 0.1,
 // tension-only criterion, tau_c = sigma_c): scenes that take macro properties use it, so that they
 // share the cache with the CLI and the paper workflow.
+// The calibration's pin speed [m/s]: sigma_f has converged there (issue 25 item 4; docs/calibration.md, measured
+// on the default beam at fixed bonds: 0.7388 MPa at 0.01 m/s, 0.7346 at 0.003, 0.7366 at 0.001, so dividing
+// 0.003 by 3 moves sigma_f by 0.27 %).
+inline constexpr double kCalibrationPinSpeed = 0.003;
 BondCalibrationRequest sheetCalibrationRequest(double thickness, int layers, double elasticModulus,
                                                double flexuralStrength, double poissonRatio);
 

@@ -285,7 +285,7 @@ int calibrateCommand(const std::vector<std::string>& args) {
       "support-span", po::value<double>()->default_value(0.0), "L [m] (0: 8 h)")(
       "loading-span", po::value<double>()->default_value(0.0), "Li [m] (0: L/3)")(
       "exact-spans", "keep L and Li as given (default: rounded to whole particle diameters)")(
-      "pin-speed", po::value<double>()->default_value(0.01), "[m/s] (paper: 0.001; see docs/calibration.md)")(
+      "pin-speed", po::value<double>()->default_value(kCalibrationPinSpeed), "[m/s] (paper: 0.001; sigma_f converged: docs/calibration.md)")(
       "bond-damping", po::value<double>()->default_value(0.1), "bond damping ratio")(
       "bond-normal-stress", po::value<std::string>()->default_value("tension-only"), "tension-only | absolute")(
       "shear-strength-ratio", po::value(&q.shearToTensileStrength)->default_value(1.0), "tau_c / sigma_c")(

@@ -15,6 +15,7 @@
 // SIGTERM; `icebond resume DIR` continues), and with --vtk-every N particle snapshots.
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -34,6 +35,7 @@
 #include "scenes/arctic_spar.h"
 #include "scenes/bond_calibration.h"
 #include "scenes/floater.h"
+#include "scenes/ini_file.h"
 #include "scenes/bond_output.h"
 #include "scenes/output.h"
 #include "scenes/scene_snapshots.h"
@@ -90,12 +92,17 @@ BondChoice chooseBonds(const Parameters& p, std::ostream* log) {
     throw ParameterError(std::string("parameter '") + (e ? "ice-elastic-modulus" : "ice-flexural-strength") +
                          "' needs '" + (e ? "ice-flexural-strength" : "ice-elastic-modulus") +
                          "' too: the bonds are calibrated to both macro properties at once");
-  // a micro key counts as given when it differs from its default (scene.ini, which a resume reads,
-  // lists every key)
+  // a key counts as given when it differs from its default (scene.ini, which a resume reads, lists every
+  // key). The macro keys' defaults are the paper's base ice; micro keys given with the macro keys at
+  // their defaults choose the micro bonds (experts, and the workflow's explicit calibration)
   Parameters defaults;
   declareSparIce(defaults);
-  for (const char* micro : {"bond-youngs-modulus", "bond-strength", "bond-shear-strength", "ice-youngs-modulus"})
-    if (p.isSet(micro) && p.getReal(micro) != defaults.getReal(micro))
+  auto given = [&](const char* key) { return p.isSet(key) && p.getReal(key) != defaults.getReal(key); };
+  const char* micros[] = {"bond-youngs-modulus", "bond-strength", "bond-shear-strength", "ice-youngs-modulus"};
+  const bool macroGiven = given("ice-elastic-modulus") || given("ice-flexural-strength");
+  if (!macroGiven && std::any_of(std::begin(micros), std::end(micros), given)) return c;
+  for (const char* micro : micros)
+    if (given(micro))
       throw ParameterError(std::string("parameters '") + micro + "' and '" +
                            (std::string(micro) == "bond-strength" || std::string(micro) == "bond-shear-strength"
                                 ? "ice-flexural-strength"
@@ -122,6 +129,109 @@ BondChoice chooseBonds(const Parameters& p, std::ostream* log) {
   return c;
 }
 
+// The hull's initial pose (issue 25 item 1): at rest, at the static equilibrium under an expected mean
+// ice load (given, or the window mean of an earlier run or pilot), or at a given surge.
+struct InitialOffset {
+  std::string mode = "rest";
+  hydro::Vector6d load = hydro::Vector6d::Zero();  // the applied mean ice load [N, N m]
+  std::string source;                              // where the load came from
+  hydro::Vector6d position = hydro::Vector6d::Zero();
+  std::vector<std::string> notes;                  // "key = value  # comment" lines for scene.ini and summary.ini
+  std::vector<std::pair<std::string, double>> summary;
+};
+
+// The mean ice load of an earlier spar-ice run: its statistics window's means (summary.ini), or for a
+// run written before the window statistics existed, its whole-run means.
+hydro::Vector6d meanIceLoadOfRun(const std::filesystem::path& dir, double& simulated, std::string& what) {
+  const std::filesystem::path file = dir / "summary.ini";
+  if (!std::filesystem::is_regular_file(file))
+    throw ParameterError("parameter 'offset-from-run' = '" + dir.string() + "': no summary.ini there (a spar-ice run "
+                         "directory is needed)");
+  IniFile ini(file, "summary");
+  auto value = [&](const std::string& key, const std::string& old) {
+    if (ini.has(key)) return ini.number(key, 0.0);
+    if (!old.empty() && ini.has(old)) return ini.number(old, 0.0);
+    throw ParameterError("parameter 'offset-from-run' = '" + dir.string() + "': summary.ini has no '" + key + "'");
+  };
+  hydro::Vector6d f = hydro::Vector6d::Zero();
+  f(0) = value("ice_Fx_N_mean", "mean_ice_Fx_N");
+  f(2) = value("ice_Fz_N_mean", "mean_ice_Fz_N");
+  f(4) = ini.has("ice_My_Nm_mean") ? ini.number("ice_My_Nm_mean", 0.0) : 0.0;
+  simulated = ini.has("simulated_s") ? ini.number("simulated_s", 0.0) : 0.0;
+  std::ostringstream w;
+  w << dir.string() << " (" << simulated << " s simulated; ";
+  if (ini.has("stats_from_s"))
+    w << "window " << ini.number("stats_from_s", 0.0) << "-" << ini.number("stats_to_s", 0.0) << " s)";
+  else
+    w << "whole-run means, no ice My)";
+  what = w.str();
+  return f;
+}
+
+InitialOffset chooseInitialOffset(const Parameters& p, const btx::IceWorldConfig& wc,
+                                  const std::function<btx::HullBodyDef()>& hullDef,
+                                  const std::function<void(btx::HullBody&, bool)>& addLoads) {
+  InitialOffset o;
+  o.mode = p.getText("initial-offset");
+  const bool fromRun = !p.getText("offset-from-run").empty();
+  for (const char* key : {"offset-ice-Fx", "offset-ice-Fz", "offset-ice-My", "initial-surge"})
+    if (p.getReal(key) != 0 && o.mode == "rest")
+      throw ParameterError(std::string("parameter '") + key + "' = " + p.getText(key) +
+                           " needs 'initial-offset' = mean-load or surge (it is rest)");
+  if (fromRun && o.mode != "mean-load")
+    throw ParameterError("parameter 'offset-from-run' needs 'initial-offset' = mean-load (it is " + o.mode + ")");
+  if (o.mode == "rest") return o;
+  if (o.mode == "surge" && p.getReal("offset-ice-Fx") != 0)
+    throw ParameterError("parameter 'offset-ice-Fx' = " + p.getText("offset-ice-Fx") +
+                         " is not used with 'initial-offset' = surge (initial-surge sets the surge): set one of them");
+  if (fromRun) {
+    for (const char* key : {"offset-ice-Fx", "offset-ice-Fz", "offset-ice-My"})
+      if (p.getReal(key) != 0)
+        throw ParameterError(std::string("parameters 'offset-from-run' and '") + key +
+                             "' both give the mean ice load: set one of them");
+    double simulated = 0.0;
+    o.load = meanIceLoadOfRun(p.getText("offset-from-run"), simulated, o.source);
+    o.summary.push_back({"offset_source_simulated_s", simulated});
+  } else {
+    o.load(0) = o.mode == "mean-load" ? p.getReal("offset-ice-Fx") : 0.0;
+    o.load(2) = p.getReal("offset-ice-Fz");
+    o.load(4) = p.getReal("offset-ice-My");
+    o.source = "given";
+  }
+  // a scratch world holds the same hull and loads (quasi-static lines) for the solve
+  btx::IceWorld scratch(wc);
+  btx::HullBodyDef def = hullDef();
+  hydro::StaticEquilibriumOptions so;
+  if (o.mode == "surge") {
+    def.initialPosition(0) = p.getReal("initial-surge");
+    so.free = {false, false, true, false, true, false};
+  }
+  btx::HullBody& hull = btx::HullBody::create(scratch, def);
+  addLoads(hull, false);
+  const hydro::StaticEquilibrium eq = hull.staticEquilibrium(o.load, so);
+  if (!eq.converged || !eq.position.allFinite())
+    throw ParameterError("the hull's static equilibrium under the mean ice load (Fx " + std::to_string(o.load(0)) +
+                         " N, Fz " + std::to_string(o.load(2)) + " N, My " + std::to_string(o.load(4)) +
+                         " N m) was not found in " + std::to_string(eq.iterations) +
+                         " Newton steps: is the load beyond what the mooring holds?");
+  o.position = eq.position;
+  auto note = [&](const std::string& key, double v, const std::string& comment) {
+    std::ostringstream line;
+    line.precision(10);
+    line << key << " = " << v << "  # " << comment;
+    o.notes.push_back(line.str());
+    o.summary.push_back({key, v});
+  };
+  note("initial-surge", o.position(0), "[m] static equilibrium (" + o.mode + ")");
+  note("initial-heave", o.position(2), "[m]");
+  note("initial-pitch", o.position(4) * 180.0 / M_PI, "[deg]");
+  note("offset-load-Fx", o.load(0), "[N] mean ice load balanced at the start, from " + o.source);
+  note("offset-load-Fz", o.load(2), "[N]");
+  note("offset-load-My", o.load(4), "[N m]");
+  note("offset-surge-stiffness", eq.stiffness(0, 0), "[N/m] -dFx/dx of the rest loads there");
+  return o;
+}
+
 void declareSparIce(Parameters& p) {
   p.positive("ice-thickness", 2.0, "m", "level-ice thickness h (particle diameter from Eq. 8)");
   p.integer("ice-layers", 3, "close-packed layers through the thickness", 1, 10);
@@ -140,10 +250,11 @@ void declareSparIce(Parameters& p) {
          "width/2 + 2 D are removed)", {"periodic", "free"});
   p.real("ice-gap", 0.02, "m", "initial clearance between the nearest ice particle and the hull", 0.0, 50.0);
   p.integer("driven-rows", 2, "upstream lattice columns moved at the drift speed (the pushing boundary)", 1, 50);
-  p.real("ice-elastic-modulus", 0.0, "Pa", "the sheet's elastic modulus E (macro; with ice-flexural-strength the bonds "
-         "are calibrated to it on the four-point beam, cached; also the particles' contact modulus)", 0.0, 1e12);
-  p.real("ice-flexural-strength", 0.0, "Pa", "the sheet's flexural strength sigma_f (macro; with ice-elastic-modulus)",
-         0.0, 1e9);
+  p.real("ice-elastic-modulus", 4e9, "Pa", "the sheet's elastic modulus E (macro; with ice-flexural-strength the bonds "
+         "are calibrated to it on the four-point beam, cached; also the particles' contact modulus; the default is the "
+         "paper's base ice; 0 with ice-flexural-strength = 0: the micro bond keys)", 0.0, 1e12);
+  p.real("ice-flexural-strength", 0.75e6, "Pa", "the sheet's flexural strength sigma_f (macro; with ice-elastic-modulus; "
+         "the default is the paper's base ice)", 0.0, 1e9);
   p.text("calibration-cache", "", "folder of the calibration cache (empty: $ICEBOND_CALIBRATION_CACHE, "
          "$XDG_CACHE_HOME/icebond/calibration or ~/.cache/icebond/calibration)");
   p.real("bond-youngs-modulus", 0.0, "Pa", "bond modulus E in kn = E / D (micro, for experts; 0: ice-youngs-modulus)",
@@ -161,6 +272,19 @@ void declareSparIce(Parameters& p) {
          "line model of the floater's MoorDyn mooring: quasi-static catenary or lumped-mass lines (spring: the "
          "design's linear stand-in, floater=design only)",
          {"catenary", "lumped-mass", "spring"});
+  p.text("initial-offset", "rest",
+         "the hull's start: rest (at its still-water equilibrium); mean-load (the static equilibrium in surge, heave and "
+         "pitch under the mean ice load offset-ice-Fx/Fz/My or that of offset-from-run, lines in their static shape "
+         "there); surge (at initial-surge, heave and pitch in static equilibrium under offset-ice-Fz/My)",
+         {"rest", "mean-load", "surge"});
+  p.real("initial-surge", 0.0, "m", "with initial-offset = surge: the hull's surge at the start", -1e3, 1e3);
+  p.real("offset-ice-Fx", 0.0, "N", "with initial-offset = mean-load: the expected mean ice force along x", -1e10, 1e10);
+  p.real("offset-ice-Fz", 0.0, "N", "with initial-offset = mean-load or surge: the expected mean ice force along z",
+         -1e10, 1e10);
+  p.real("offset-ice-My", 0.0, "N m", "with initial-offset = mean-load or surge: the expected mean ice moment about y "
+         "(reference point)", -1e12, 1e12);
+  p.text("offset-from-run", "", "with initial-offset = mean-load: a previous spar-ice run (or a short pilot) whose "
+         "summary.ini gives the mean ice load (its statistics window) in place of offset-ice-Fx/Fz/My");
   p.real("dt", 0.0, "s", "time step (0: at most dt-fraction of the bonded lattice's computed stability limit, a whole "
          "number of steps per output interval; docs/bonds.md)", 0.0, 1.0);
   p.real("dt-fraction", ice::kStableStepFraction, "-",
@@ -215,6 +339,7 @@ class SparIceScene final : public SteppedScene {
   hydro::HullProfile m_profile;                       // the hull's (z, r) profile
   double m_waterlineRadius = 0.0, m_hullMass = 0.0;   // [m], [kg]
   SparIceDomain m_domain;
+  InitialOffset m_offset;
   std::unique_ptr<btx::IceWorld> m_world;
   ice::Material m_hullMaterial;
   btx::HullBody* m_hull = nullptr;
@@ -330,21 +455,33 @@ void SparIceScene::build(const RunContext& ctx) {
   m_hullMaterial = readMaterial(p, "hull", "hull");
   ps.setMaterial(0, iceMaterial);
 
-  // hull: 6x6 mass with A_inf, linear hydrostatics, Morison drag, mooring
-  if (m_floater) {
-    m_hull = &btx::HullBody::create(*m_world, floaterHullDef(*m_floater, &m_hullMaterial));
-    FloaterLoadOptions loads;
-    loads.mooringModel = mooringKind == "lumped-mass" ? mooring::MooringModel::LumpedMass
-                                                      : mooring::MooringModel::QuasiStaticCatenary;
-    addFloaterLoads(*m_hull, *m_floater, loads);
-  } else {
-    m_hull = &btx::HullBody::create(*m_world, arcticSparHullDef(m_design, &m_hullMaterial));
-    SparLoadOptions loads;
-    loads.mooring = mooringKind == "catenary"      ? SparMooring::Catenary
-                    : mooringKind == "lumped-mass" ? SparMooring::LumpedMass
-                                                   : SparMooring::Spring;
-    addArcticSparLoads(*m_hull, m_design, m_coupled ? &*m_coupled : nullptr, loads);
+  // hull: 6x6 mass with A_inf, linear hydrostatics, Morison drag, mooring; `lines` = false builds the
+  // quasi-static lines whatever the model (the static shape is the same), for the equilibrium below
+  auto hullDef = [&] {
+    return m_floater ? floaterHullDef(*m_floater, &m_hullMaterial) : arcticSparHullDef(m_design, &m_hullMaterial);
+  };
+  auto addHullLoads = [&](btx::HullBody& hull, bool lines) {
+    if (m_floater) {
+      FloaterLoadOptions loads;
+      loads.mooringModel = lines && mooringKind == "lumped-mass" ? mooring::MooringModel::LumpedMass
+                                                                 : mooring::MooringModel::QuasiStaticCatenary;
+      addFloaterLoads(hull, *m_floater, loads);
+    } else {
+      SparLoadOptions loads;
+      loads.mooring = mooringKind == "spring"               ? SparMooring::Spring
+                      : lines && mooringKind == "lumped-mass" ? SparMooring::LumpedMass
+                                                              : SparMooring::Catenary;
+      addArcticSparLoads(hull, m_design, m_coupled ? &*m_coupled : nullptr, loads);
+    }
+  };
+  m_offset = chooseInitialOffset(p, wc, hullDef, addHullLoads);
+  {
+    btx::HullBodyDef def = hullDef();
+    def.initialPosition = m_offset.position;
+    m_hull = &btx::HullBody::create(*m_world, def);
+    addHullLoads(*m_hull, true);  // the lines start in their static shape at the initial pose
   }
+  const double x0 = m_offset.position(0);  // the domain moves with the hull's initial surge
 
   // the level-ice sheet, floating, upstream of the hull with its edge `ice-gap` from the waterline
   m_bonds = std::make_shared<ice::BondSystem>();
@@ -360,7 +497,7 @@ void SparIceScene::build(const RunContext& ctx) {
                       "the sheet of 'ice-thickness' = " + p.getText("ice-thickness") + " m (particle diameter " +
                           std::to_string(d) + " m) over 'domain-width' x 'upstream-length' (" +
                           std::to_string(m_domain.width) + " x " + std::to_string(spec.lengthX) + " m)");
-  spec.origin = {-m_waterlineRadius - gap - m_domain.upstreamLength, originY};
+  spec.origin = {x0 - m_waterlineRadius - gap - m_domain.upstreamLength, originY};
   spec.bond.youngsModulus = bond.macro                             ? bond.type.youngsModulus
                             : p.getReal("bond-youngs-modulus") > 0 ? p.getReal("bond-youngs-modulus")
                                                                    : iceMaterial.youngsModulus;
@@ -380,7 +517,7 @@ void SparIceScene::build(const RunContext& ctx) {
   fc.speed = speed;
   fc.drivenColumns = int(p.getInteger("driven-rows"));
   fc.insert = p.getText("feed") == "yes";
-  fc.removeBeyondX = m_domain.downstreamLength;
+  fc.removeBeyondX = x0 + m_domain.downstreamLength;
   if (!periodic) fc.removeBeyondAbsY = 0.5 * m_domain.width + 2.0 * d;
   m_feed = std::make_shared<ice::IceFeed>(fc, m_bonds);
   m_feed->attachSheet(ps, m_sheet);
@@ -393,7 +530,7 @@ void SparIceScene::build(const RunContext& ctx) {
                                      ? m_waterlineRadius
                                      : m_profile.radiusAt(std::min(std::max(0.0, m_sheet.topZ), m_profile.top()));
     const double halfWidth = hullHalfWidth + gap + r;
-    const double edge = -m_waterlineRadius - gap;
+    const double edge = x0 - m_waterlineRadius - gap;
     std::vector<std::uint8_t> cut(st.size(), 0);
     for (std::size_t i = 0; i < st.size(); ++i)
       cut[i] = std::abs(st.position[i].y()) < halfWidth && st.position[i].x() - r > edge;
@@ -459,7 +596,8 @@ void SparIceScene::build(const RunContext& ctx) {
           "l = (E h^3 / (12 (1 - nu^2) rho_w g))^(1/4) [m]");
   derived("domain-width", m_domain.width, std::to_string(m_domain.rows) + " lattice rows [m]");
   derived("upstream-length", m_domain.upstreamLength, "feed boundary upstream of the waterline [m]");
-  derived("downstream-length", m_domain.downstreamLength, "removal line behind the hull axis [m]");
+  derived("downstream-length", m_domain.downstreamLength, "removal line behind the hull axis at its initial surge [m]");
+  for (const auto& line : m_offset.notes) m_derived.push_back(line);
   derived("feed-boundary-x", m_feed->boundaryX(), "new columns enter here [m]");
   derived("dt", dt, p.getReal("dt") > 0 ? "given [s]"
                                         : "<= dt-fraction x the lattice's stability limit, output-interval / whole number [s]");
@@ -602,6 +740,12 @@ void SparIceScene::writeSummary(const RunContext&, bool complete) {
   sum.add("max_ice_Fx_N", m_stepsSummed > 0 ? m_iceMax(0) : 0.0, "largest output-interval mean");
   sum.add("max_ice_Fz_N", m_stepsSummed > 0 ? m_iceMax(2) : 0.0);
   sum.add("final_surge_m", m_hull->state().position(0));
+  sum.add("initial_offset", m_offset.mode, m_offset.mode == "rest" ? "the hull started at rest" : "from " + m_offset.source);
+  for (const auto& [key, value] : m_offset.summary) {
+    std::string k = key;
+    std::replace(k.begin(), k.end(), '-', '_');
+    sum.add(k, value);
+  }
   if (m_log && complete)
     *m_log << "spar-ice: " << m_bonds->brokenCount() << " bonds broke; mean ice Fx " << meanIce(0) / 1e6 << " MN, max "
            << m_iceMax(0) / 1e6 << " MN; outputs in " << m_outDir.string() << "\n";

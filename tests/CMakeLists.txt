@@ -3,12 +3,13 @@ include(GoogleTest)
 
 # One test program per source folder: tests/<folder>/*.cpp -> test_<folder>, linked only with
 # that folder's library (so an unfinished file elsewhere does not stop a folder's tests).
+set(_lib_common icebond_options)
 set(_lib_ice icebond_ice)
 set(_lib_hydro icebond_hydro)
 set(_lib_mooring icebond_mooring icebond_hydro)
 set(_lib_bullet_ext icebond_btx)
 set(_lib_scenes icebond_scenes)
-foreach(folder ice hydro mooring bullet_ext scenes)
+foreach(folder common ice hydro mooring bullet_ext scenes)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(_tests)
     add_executable(test_${folder} ${_tests})
