@@ -29,6 +29,7 @@ struct SeriesStatistics {
   bool reliable = false;             // count >= 50 tau_int (Sokal's criterion for the tau_int estimate)
   // the stationarity test
   double firstHalfMean = 0.0, secondHalfMean = 0.0, halvesStandardError = 0.0;  // combined SE of the difference
+  double halvesAutocorrelationTime[2] = {0.0, 0.0};  // each half's tau_int [samples]
   double trendOverWindow = 0.0;  // least-squares slope x window length
   bool halvesAgree = false, trendSmall = false, longEnough = false, stationary = false;
 };
@@ -112,6 +113,8 @@ inline SeriesStatistics seriesStatistics(const std::vector<double>& x, std::size
   const std::size_t h = n / 2;
   double tau1 = 0.0, tau2 = 0.0;
   const double se1 = standardErrorOfMean(w, h, &tau1), se2 = standardErrorOfMean(w + h, n - h, &tau2);
+  s.halvesAutocorrelationTime[0] = tau1;
+  s.halvesAutocorrelationTime[1] = tau2;
   s.firstHalfMean = meanOf(w, h);
   s.secondHalfMean = meanOf(w + h, n - h);
   s.halvesStandardError = std::sqrt(se1 * se1 + se2 * se2);
@@ -140,6 +143,8 @@ inline std::string verdictText(const SeriesStatistics& s) {
   add(s.trendSmall ? "trend < 1 SD" : "trend >= 1 SD");
   if (!std::isfinite(s.autocorrelationTime))
     add("autocorrelation time not measurable in the window");
+  else if (!std::isfinite(s.halvesAutocorrelationTime[0]) || !std::isfinite(s.halvesAutocorrelationTime[1]))
+    add("autocorrelation time not measurable in a half of the window");
   else
     add(std::to_string(int(double(s.count) / s.autocorrelationTime)) + " autocorrelation times long" +
         (s.longEnough ? "" : " (< 20)"));

@@ -35,13 +35,13 @@
 #include "scenes/arctic_spar.h"
 #include "scenes/bond_calibration.h"
 #include "scenes/floater.h"
-#include "scenes/ini_file.h"
 #include "scenes/bond_output.h"
 #include "scenes/output.h"
 #include "scenes/scene_snapshots.h"
 #include "scenes/scene_common.h"
 #include "scenes/spar_ice_scene.h"
 #include "scenes/stepped_scene.h"
+#include "scenes/window_statistics.h"
 
 namespace icebond::scenes {
 
@@ -109,9 +109,17 @@ BondChoice chooseBonds(const Parameters& p, std::ostream* log) {
                                 : "ice-elastic-modulus") +
                            "' both set the same property: give the macro keys (ice-elastic-modulus, "
                            "ice-flexural-strength) or the micro ones, not both");
-  BondCalibrationRequest q = sheetCalibrationRequest(p.getReal("ice-thickness"), int(p.getInteger("ice-layers")),
+  BondCalibrationRequest q;
+  try {
+    q = sheetCalibrationRequest(p.getReal("ice-thickness"), int(p.getInteger("ice-layers")),
                                                      p.getReal("ice-elastic-modulus"),
                                                      p.getReal("ice-flexural-strength"), p.getReal("ice-poisson-ratio"));
+  } catch (const ParameterError& e) {
+    throw ParameterError("the bond calibration's beam for 'ice-thickness' = " + p.getText("ice-thickness") +
+                         " m, 'ice-layers' = " + p.getText("ice-layers") + ", 'ice-elastic-modulus' = " +
+                         p.getText("ice-elastic-modulus") + " Pa, 'ice-flexural-strength' = " +
+                         p.getText("ice-flexural-strength") + " Pa: " + e.what());
+  }
   q.cacheDir = p.getText("calibration-cache");
   const BondCalibration r = calibrateBonds(q, log);
   if (!r.converged)
@@ -147,21 +155,31 @@ hydro::Vector6d meanIceLoadOfRun(const std::filesystem::path& dir, double& simul
   if (!std::filesystem::is_regular_file(file))
     throw ParameterError("parameter 'offset-from-run' = '" + dir.string() + "': no summary.ini there (a spar-ice run "
                          "directory is needed)");
-  IniFile ini(file, "summary");
+  const std::map<std::string, std::string> kv = readKeyValues(file);
+  auto number = [&](const std::string& key, double& v) {
+    const auto it = kv.find(key);
+    if (it == kv.end()) return false;
+    if (parseDecimal(trimmed(it->second), v) != DecimalParse::Ok)
+      throw ParameterError("parameter 'offset-from-run' = '" + dir.string() + "': summary.ini's '" + key + "' = '" +
+                           it->second + "' is not a finite number");
+    return true;
+  };
   auto value = [&](const std::string& key, const std::string& old) {
-    if (ini.has(key)) return ini.number(key, 0.0);
-    if (!old.empty() && ini.has(old)) return ini.number(old, 0.0);
+    double v = 0.0;
+    if (number(key, v) || number(old, v)) return v;
     throw ParameterError("parameter 'offset-from-run' = '" + dir.string() + "': summary.ini has no '" + key + "'");
   };
   hydro::Vector6d f = hydro::Vector6d::Zero();
   f(0) = value("ice_Fx_N_mean", "mean_ice_Fx_N");
   f(2) = value("ice_Fz_N_mean", "mean_ice_Fz_N");
-  f(4) = ini.has("ice_My_Nm_mean") ? ini.number("ice_My_Nm_mean", 0.0) : 0.0;
-  simulated = ini.has("simulated_s") ? ini.number("simulated_s", 0.0) : 0.0;
+  const bool windowed = number("ice_My_Nm_mean", f(4));
+  simulated = 0.0;
+  number("simulated_s", simulated);
   std::ostringstream w;
   w << dir.string() << " (" << simulated << " s simulated; ";
-  if (ini.has("stats_from_s"))
-    w << "window " << ini.number("stats_from_s", 0.0) << "-" << ini.number("stats_to_s", 0.0) << " s)";
+  double from = 0.0, to = 0.0;
+  if (windowed && number("ice_Fx_N_from_s", from) && number("ice_Fx_N_to_s", to))
+    w << "ice Fx window " << from << "-" << to << " s)";
   else
     w << "whole-run means, no ice My)";
   what = w.str();
@@ -222,9 +240,9 @@ InitialOffset chooseInitialOffset(const Parameters& p, const btx::IceWorldConfig
     o.notes.push_back(line.str());
     o.summary.push_back({key, v});
   };
-  note("initial-surge", o.position(0), "[m] static equilibrium (" + o.mode + ")");
-  note("initial-heave", o.position(2), "[m]");
-  note("initial-pitch", o.position(4) * 180.0 / M_PI, "[deg]");
+  note("hull-start-surge", o.position(0), "[m] static equilibrium (" + o.mode + ")");
+  note("hull-start-heave", o.position(2), "[m]");
+  note("hull-start-pitch", o.position(4) * 180.0 / M_PI, "[deg]");
   note("offset-load-Fx", o.load(0), "[N] mean ice load balanced at the start, from " + o.source);
   note("offset-load-Fz", o.load(2), "[N]");
   note("offset-load-My", o.load(4), "[N m]");
@@ -424,6 +442,17 @@ void SparIceScene::build(const RunContext& ctx) {
   m_domain = sparIceDomain(p, m_waterlineRadius, water.density, water.gravity);
   const bool periodic = p.getText("lateral-boundary") == "periodic";
   const double d = m_domain.diameter, r = 0.5 * d, rowPitch = d * std::sqrt(3.0) / 2.0;
+  // the sheet's memory first, before a calibration that a sheet too fine for the machine would waste
+  {
+    const bool channelSheet = p.getText("initial-sheet") == "channel";
+    const double lengthX = m_domain.upstreamLength +
+                           (channelSheet ? m_waterlineRadius + p.getReal("ice-gap") + m_domain.downstreamLength : 0.0);
+    checkMemoryEstimate(double(p.getInteger("ice-layers")) * m_domain.rows * (lengthX / d + 1.0),
+                        kBondedSheetBytesPerParticle,
+                        "the sheet of 'ice-thickness' = " + p.getText("ice-thickness") + " m (particle diameter " +
+                            std::to_string(d) + " m) over 'domain-width' x 'upstream-length' (" +
+                            std::to_string(m_domain.width) + " x " + std::to_string(lengthX) + " m)");
+  }
 
   btx::IceWorldConfig wc;
   // (scene.ini lists every key, so a rerun or resume sets dt-fraction too: only a changed one conflicts)
@@ -493,10 +522,6 @@ void SparIceScene::build(const RunContext& ctx) {
   spec.lengthX = m_domain.upstreamLength + (channel ? m_waterlineRadius + gap + m_domain.downstreamLength : 0.0);
   spec.rows = m_domain.rows;
   spec.widthY = m_domain.width;
-  checkMemoryEstimate(double(spec.layers) * spec.rows * (spec.lengthX / d + 1.0), kBondedSheetBytesPerParticle,
-                      "the sheet of 'ice-thickness' = " + p.getText("ice-thickness") + " m (particle diameter " +
-                          std::to_string(d) + " m) over 'domain-width' x 'upstream-length' (" +
-                          std::to_string(m_domain.width) + " x " + std::to_string(spec.lengthX) + " m)");
   spec.origin = {x0 - m_waterlineRadius - gap - m_domain.upstreamLength, originY};
   spec.bond.youngsModulus = bond.macro                             ? bond.type.youngsModulus
                             : p.getReal("bond-youngs-modulus") > 0 ? p.getReal("bond-youngs-modulus")
@@ -746,6 +771,9 @@ void SparIceScene::writeSummary(const RunContext&, bool complete) {
     std::replace(k.begin(), k.end(), '-', '_');
     sum.add(k, value);
   }
+  // the window statistics of every reported quantity, from the time series as written
+  flushOutputs();
+  if (m_samples > 1) writeWindowStatistics(sum, windowStatistics(m_outDir / "timeseries.csv", sparIceStatisticsColumns()));
   if (m_log && complete)
     *m_log << "spar-ice: " << m_bonds->brokenCount() << " bonds broke; mean ice Fx " << meanIce(0) / 1e6 << " MN, max "
            << m_iceMax(0) / 1e6 << " MN; outputs in " << m_outDir.string() << "\n";
