@@ -274,6 +274,18 @@ def analyse_case(row, transient, psd_segment, ref):
         tw) else np.nan
     r["fed_particles"] = last("fed_particles")
     r["removed_particles"] = last("removed_particles")
+    # IceBond's own window statistics (summary.ini: MSER-5 window per quantity, standard error from the
+    # autocorrelation time, the stationarity verdict) and the hull's start
+    summary = read_ini(os.path.join(run_dir, "summary.ini"))
+    for q in WINDOW_QUANTITIES:
+        for k in WINDOW_KEYS:
+            r["%s_%s" % (q, k)] = summary.get("%s_%s" % (q, k), "") if k == "stationary" else ini_float(
+                summary, "%s_%s" % (q, k))
+    r["stationary_all"] = ("yes" if all(r["%s_stationary" % q] == "yes" for q in WINDOW_QUANTITIES) else
+                           "no" if any(r["%s_stationary" % q] for q in WINDOW_QUANTITIES) else "")
+    r["initial_offset"] = summary.get("initial_offset", "")
+    for k in ("hull_start_surge", "offset_load_Fx", "offset_load_Fz", "offset_load_My", "offset_source_simulated_s"):
+        r[k] = ini_float(summary, k)
     if not force_psd:
         note = (note + "; " if note else "") + "too few samples for a spectrum"
     r["note"] = note
@@ -297,6 +309,12 @@ RESULT_COLUMNS = [
     "paper_surge_natural_frequency_rad_s", "psd_resolves_surge_natural_frequency",
     "broken_bonds", "active_particles_mean", "fed_particles", "removed_particles", "note",
 ]
+# the quantities and keys of IceBond's window statistics (scenes/window_statistics.h)
+WINDOW_QUANTITIES = ["ice_Fx_N", "ice_Fz_N", "ice_My_Nm", "surge_m", "heave_m", "pitch_deg", "tension_line08_N"]
+WINDOW_KEYS = ["from_s", "to_s", "samples", "mean", "sem", "min", "max", "max_0.1s", "autocorrelation_s", "stationary"]
+RESULT_COLUMNS += ["%s_%s" % (q, k) for q in WINDOW_QUANTITIES for k in WINDOW_KEYS]
+RESULT_COLUMNS += ["stationary_all", "initial_offset", "hull_start_surge", "offset_load_Fx", "offset_load_Fz",
+                   "offset_load_My", "offset_source_simulated_s"]
 
 
 def fmt(x):

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The paper workflow's tiny configuration end to end (CI): calibrations, the seven runs, every figure and
 # results.csv, in a temporary folder. Checks that every expected file exists and is non-empty, that the
-# PNGs are PNGs, that results.csv has one row per case (7), and that a second invocation has nothing to do.
+# PNGs are PNGs, that results.csv has one row per case (7), each started from its pilot's offset with window
+# statistics, and that a second invocation has nothing to do.
 #
 # usage: workflows/paper/test_tiny.sh [ICEBOND]     (default: $ICEBOND, else build/icebond)
 #   CORES=N (default: nproc), KEEP=1 keeps the folder, SNAKEMAKE=path (default: snakemake on PATH)
@@ -50,7 +51,7 @@ expected=(results/results.csv results/table3_line08.csv results/cases.csv
           calibration/h2_sf0.5.ini calibration/h2_sf0.75.ini calibration/h2_sf1.ini calibration/h2.5_sf0.75.ini
           calibration/h3_sf0.75.ini)
 for c in "${cases[@]}"; do
-  expected+=("runs/$c.done" "runs/$c/timeseries.csv" "runs/$c/summary.ini" "runs/$c/scene.ini"
+  expected+=("pilots/$c.done" "pilots/$c/summary.ini" "runs/$c.done" "runs/$c/timeseries.csv" "runs/$c/summary.ini" "runs/$c/scene.ini"
              "results/cases/$c/fig07_ice_force_surge.png" "results/cases/$c/fig08_six_dof.png")
 done
 fail=0
@@ -74,6 +75,14 @@ for r in rows:
             v = float("nan")
         if not math.isfinite(v):
             print("results.csv %s: %s = %r" % (r["case"], k, r[k])); ok = False
+    # every case started at the static equilibrium under its pilot's (0.3 s) window mean ice load, and carries
+    # IceBond's window statistics with a verdict per quantity
+    if r["initial_offset"] != "mean-load" or r["offset_source_simulated_s"] != "0.3":
+        print("results.csv %s: initial_offset %r from %r s" % (r["case"], r["initial_offset"],
+                                                               r["offset_source_simulated_s"])); ok = False
+    for q in ("ice_Fx_N", "surge_m", "tension_line08_N"):
+        if r[q + "_stationary"] not in ("yes", "no") or not math.isfinite(float(r[q + "_mean"] or "nan")):
+            print("results.csv %s: %s statistics missing" % (r["case"], q)); ok = False
     if abs(float(r["simulated_s"]) - 0.4) > 1e-6 or r["transient_s"] != "0.1":
         print("results.csv %s: simulated_s %s, transient_s %s" % (r["case"], r["simulated_s"], r["transient_s"])); ok = False
 print("results.csv: %d rows" % len(rows))

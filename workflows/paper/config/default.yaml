@@ -21,6 +21,13 @@ output_interval: null
 # write a checkpoint every this many simulated seconds (null or 0: none); a stopped run resumes from it
 checkpoint_every: 10
 
+# the hull's start: pilot (a pilot_duration-s run of the case from rest; the case starts at the static
+# equilibrium under the pilot's window mean ice load), rest, or from:DIR (the mean load of DIR/{case}/summary.ini,
+# an earlier study's runs). The paper: "the initial surge position of the structure is properly set so that the
+# structural dynamic motion reaches the steady state earlier".
+initial_offset: pilot
+pilot_duration: 20
+
 # OpenMP threads per spar-ice run, and per calibration (null: the same as threads)
 threads: 2
 calibration_threads: null

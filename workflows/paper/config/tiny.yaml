@@ -7,3 +7,4 @@ width: 10
 output_interval: 0.01
 checkpoint_every: 0.15
 threads: 1
+pilot_duration: 0.3
