@@ -38,7 +38,7 @@ void IceFeed::attachSheet(ParticleSystem& system, const IceSheetInfo& sheet) {
                          " lattice columns; it needs more than driven-rows = " + std::to_string(m_config.drivenColumns));
   m_driven.clear();
   for (auto it = columns.begin(); int(m_driven.size()) < m_config.drivenColumns; ++it) {
-    for (std::uint32_t p : it->second) st.flags[p] |= kParticlePrescribed;
+    for (std::uint32_t p : it->second) st.flags[p] |= drivenFlags();
     m_driven.push_back(it->second);
   }
   m_boundaryX = 1e300;
@@ -89,7 +89,7 @@ void IceFeed::insertColumn(ParticleSystem& system) {
     const std::size_t p = system.addParticle(c, st.radius[e], st.material[e]);
     st.velocity[p] = st.velocity[e];
     st.orientation[p] = st.orientation[e];
-    st.flags[p] = kParticlePrescribed;
+    st.flags[p] = drivenFlags();
     fresh.push_back(std::uint32_t(p));
   }
   // bonds: new-new and new-edge pairs that touch (the column's own pattern; the rest of the sheet
@@ -106,7 +106,7 @@ void IceFeed::insertColumn(ParticleSystem& system) {
         m_bonds->addBond(system, i, j, m_bondType);
   }
   // the new column drives; the oldest driven column floats free
-  for (std::uint32_t p : m_driven.back()) st.flags[p] &= std::uint8_t(~kParticlePrescribed);
+  for (std::uint32_t p : m_driven.back()) st.flags[p] &= std::uint8_t(~drivenFlags());
   m_driven.pop_back();
   m_driven.insert(m_driven.begin(), std::move(fresh));
   m_fedParticles += edge.size();

@@ -16,6 +16,7 @@
 
 #include "ice/ice_sheet.h"
 #include "ice/particle_interaction.h"
+#include "ice/particle_store.h"
 
 namespace icebond::ice {
 
@@ -24,6 +25,7 @@ class BondSystem;
 struct IceFeedConfig {
   double speed = 0.5;               // drift speed along +x of the driven columns [m/s]
   int drivenColumns = 2;            // newest columns moved at the drift speed [-]
+  bool pushAlongXOnly = false;      // driven columns: only their x velocity held (else all of their motion)
   bool insert = true;               // false: no new ice (the sheet runs out), removal only
   double removeBeyondX = 1e300;     // particles with x above this are removed [m]
   double removeBeyondAbsY = 1e300;  // and, for free lateral edges, with |y| above this [m]
@@ -60,6 +62,9 @@ class IceFeed final : public ParticleInteraction {
 
  private:
   void insertColumn(ParticleSystem& system);
+  std::uint8_t drivenFlags() const {
+    return std::uint8_t(kParticlePrescribed | (m_config.pushAlongXOnly ? kParticlePrescribedXOnly : 0));
+  }
 
   IceFeedConfig m_config;
   std::shared_ptr<BondSystem> m_bonds;

@@ -15,6 +15,9 @@ enum ParticleFlags : std::uint8_t {
   kParticleFixed = 1u << 0,          // not integrated (held in place; forces still computed)
   kParticleNoRotation = 1u << 1,     // translation only (angular velocity kept at zero)
   kParticlePrescribed = 1u << 2,     // moves with its stored velocity, whatever the forces (a driven ice edge)
+  // with kParticlePrescribed: only the x velocity is held; y, z and the rotation follow the forces (a push
+  // along the drift that neither clamps the edge's heave nor its rotation)
+  kParticlePrescribedXOnly = 1u << 3,
 };
 
 struct ParticleStore {

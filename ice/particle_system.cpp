@@ -325,6 +325,13 @@ void ParticleSystem::integrate(double dt) {
         vi[0] = vx;
         vi[1] = vy;
         vi[2] = vz;
+      } else if (fl & kParticlePrescribedXOnly) {
+        const double* fi = f + 3 * i;
+        const double a = dt * inverseMass[i];
+        vy += a * fi[1];
+        vz += a * fi[2];
+        vi[1] = vy;
+        vi[2] = vz;
       }
       xi[0] += dt * vx;
       xi[1] += dt * vy;
@@ -335,7 +342,7 @@ void ParticleSystem::integrate(double dt) {
 #pragma omp for schedule(static) nowait
     for (long i = 0; i < n; ++i) {
       const std::uint8_t fl = flags[i];
-      if (fl & (kParticleFixed | kParticlePrescribed)) continue;
+      if ((fl & kParticleFixed) || (fl & (kParticlePrescribed | kParticlePrescribedXOnly)) == kParticlePrescribed) continue;
       double* wi = w + 3 * i;
       if (fl & kParticleNoRotation) {
         wi[0] = wi[1] = wi[2] = 0.0;

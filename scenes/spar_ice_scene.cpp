@@ -268,6 +268,8 @@ void declareSparIce(Parameters& p) {
          "width/2 + 2 D are removed)", {"periodic", "free"});
   p.real("ice-gap", 0.02, "m", "initial clearance between the nearest ice particle and the hull", 0.0, 50.0);
   p.integer("driven-rows", 2, "upstream lattice columns moved at the drift speed (the pushing boundary)", 1, 50);
+  p.text("feed-push", "rigid", "the driven columns: rigid (their whole motion prescribed) or x (only their velocity "
+         "along the drift; heave, sway and rotation follow the forces)", {"rigid", "x"});
   p.real("ice-elastic-modulus", 4e9, "Pa", "the sheet's elastic modulus E (macro; with ice-flexural-strength the bonds "
          "are calibrated to it on the four-point beam, cached; also the particles' contact modulus; the default is the "
          "paper's base ice; 0 with ice-flexural-strength = 0: the micro bond keys)", 0.0, 1e12);
@@ -343,6 +345,16 @@ class SparIceScene final : public SteppedScene {
   void saveState(StateWriter& out) const override;
   void loadState(StateReader& in) override;
   void reportStability(std::ostream& out) override;
+  // Breaks of the pushing boundary, counted apart (issue 25 item 7): bonds that broke within
+  // (driven-rows + 2) particle diameters of the feed boundary, where the driven columns and the first free
+  // ones are. Counted over the break log so far (a resumed run recounts it; no state of its own).
+  std::size_t countBoundaryBreaks() {
+    const auto& events = m_bonds->events();
+    const double reach = m_feed->boundaryX() + (m_drivenColumns + 2) * m_domain.diameter;
+    for (; m_boundaryCounted < events.size(); ++m_boundaryCounted)
+      m_boundaryBroken += events[m_boundaryCounted].position.x() < reach;
+    return m_boundaryBroken;
+  }
   // for the benchmark
   btx::IceWorld& world() { return *m_world; }
   btx::HullBody& hull() { return *m_hull; }
@@ -382,6 +394,8 @@ class SparIceScene final : public SteppedScene {
   std::int64_t m_samples = 0, m_stepsSummed = 0;
   std::uint64_t m_brokenWritten = 0;
   std::vector<double> m_vtkTimes;  // snapshot times at the checkpoint (a resume restores the .pvd)
+  int m_drivenColumns = 0;
+  std::size_t m_boundaryCounted = 0, m_boundaryBroken = 0;  // break events looked at, and those at the boundary
 };
 
 namespace {
@@ -541,6 +555,8 @@ void SparIceScene::build(const RunContext& ctx) {
   ice::IceFeedConfig fc;
   fc.speed = speed;
   fc.drivenColumns = int(p.getInteger("driven-rows"));
+  m_drivenColumns = fc.drivenColumns;
+  fc.pushAlongXOnly = p.getText("feed-push") == "x";
   fc.insert = p.getText("feed") == "yes";
   fc.removeBeyondX = x0 + m_domain.downstreamLength;
   if (!periodic) fc.removeBeyondAbsY = 0.5 * m_domain.width + 2.0 * d;
@@ -619,6 +635,7 @@ void SparIceScene::build(const RunContext& ctx) {
   m_derived.clear();
   derived("characteristic-length", m_domain.characteristicLength,
           "l = (E h^3 / (12 (1 - nu^2) rho_w g))^(1/4) [m]");
+  derived("particle-diameter", m_domain.diameter, "D, from ice-thickness and ice-layers (Eq. 8) [m]");
   derived("domain-width", m_domain.width, std::to_string(m_domain.rows) + " lattice rows [m]");
   derived("upstream-length", m_domain.upstreamLength, "feed boundary upstream of the waterline [m]");
   derived("downstream-length", m_domain.downstreamLength, "removal line behind the hull axis at its initial surge [m]");
@@ -657,7 +674,7 @@ void SparIceScene::openOutputs(const RunContext& ctx, bool append) {
                                    "ice_My_Nm",    "ice_Mz_Nm",    "surge_m",       "sway_m",           "heave_m",
                                    "roll_deg",     "pitch_deg",    "yaw_deg",       "broken_bonds",     "intact_bonds",
                                    "hull_contacts", "active_particles", "fed_particles", "removed_particles",
-                                   "removed_mass_kg"};
+                                   "removed_mass_kg", "boundary_broken_bonds"};
   for (const auto& c : m_hull->loadColumns()) cols.push_back(c);
   // the outputs' size before the first row: the time series (about 16 B a value), the snapshots (103 B a
   // particle, 30 B a bond, 50 kB of hull and lines: docs/visualisation.md), the checkpoints (about 1 kB a
@@ -704,7 +721,8 @@ void SparIceScene::record(long stepsInInterval) {
                 hs.position(0), hs.position(1), hs.position(2), hs.position(3) * 180 / M_PI,
                 hs.position(4) * 180 / M_PI, hs.position(5) * 180 / M_PI, double(m_bonds->brokenCount()),
                 double(m_bonds->intactCount()), double(m_world->iceContactCount(m_hull->body())), double(st.size()),
-                double(m_feed->fedParticles()), double(m_feed->removedParticles()), m_feed->removedMass()});
+                double(m_feed->fedParticles()), double(m_feed->removedParticles()), m_feed->removedMass(),
+                double(countBoundaryBreaks())});
   m_loadValues.clear();
   m_hull->loadValues(m_loadValues);
   m_row.insert(m_row.end(), m_loadValues.begin(), m_loadValues.end());
@@ -756,6 +774,9 @@ void SparIceScene::writeSummary(const RunContext&, bool complete) {
   sum.add("removed_mass_kg", m_feed->removedMass());
   sum.add("bonds_initial", double(m_initialBonds));
   sum.add("broken_bonds", double(m_bonds->brokenCount()));
+  sum.add("boundary_broken_bonds", double(countBoundaryBreaks()),
+          "of them within (driven-rows + 2) D of the feed boundary: breaks of the pushing boundary, not of the ice "
+          "against the hull");
   sum.add("domain_width_m", m_domain.width);
   sum.add("upstream_length_m", m_domain.upstreamLength);
   sum.add("downstream_length_m", m_domain.downstreamLength);

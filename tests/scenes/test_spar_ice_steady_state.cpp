@@ -123,6 +123,26 @@ TEST(SparIceSteadyState, TheSummaryHoldsWindowStatisticsAndFeedsTheNextRunsOffse
     EXPECT_LE(iniValue(sum, c + "_min"), iniValue(sum, c + "_mean"));
     EXPECT_GE(iniValue(sum, c + "_max"), iniValue(sum, c + "_max_0.1s"));  // a 0.1-s mean never exceeds the peak
   }
+  // breaks of the pushing boundary are counted apart: those within (driven-rows + 2) D of the feed boundary
+  {
+    const fs::path scene = dir / "pilot" / "scene.ini";
+    const double reach = iniValue(scene, "feed-boundary-x", true) + (2 + 2) * iniValue(scene, "particle-diameter", true);
+    ASSERT_TRUE(std::isfinite(reach));
+    std::ifstream csv(dir / "pilot" / "broken_bonds.csv");
+    std::string line;
+    std::getline(csv, line);
+    int near = 0, all = 0;
+    while (std::getline(csv, line)) {
+      std::stringstream row(line);
+      std::string cell;
+      for (int k = 0; k < 4; ++k) std::getline(row, cell, ',');  // time, i, j, x
+      near += std::stod(cell) < reach;
+      ++all;
+    }
+    EXPECT_GT(all, 0);
+    EXPECT_EQ(iniValue(sum, "boundary_broken_bonds"), near);
+    EXPECT_EQ(iniValue(sum, "broken_bonds"), all);
+  }
   // 0.3 s of a start-up is not a steady state: the surge has barely moved and keeps moving
   EXPECT_EQ(iniText(sum, "surge_m_stationary"), "no");
   // the next run starts at the equilibrium under the pilot's window means
