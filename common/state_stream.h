@@ -115,9 +115,8 @@ class StateReader {
   std::size_t m_pos = 0;
 };
 
-// FNV-1a over a byte string: the checkpoint's content hash.
-inline std::uint64_t fnv1a(const char* data, std::size_t size) {
-  std::uint64_t h = 1469598103934665603ull;
+// FNV-1a over a byte string: the checkpoint's content hash (`h` continues a hash over earlier bytes).
+inline std::uint64_t fnv1a(const char* data, std::size_t size, std::uint64_t h = 1469598103934665603ull) {
   for (std::size_t i = 0; i < size; ++i) {
     h ^= static_cast<unsigned char>(data[i]);
     h *= 1099511628211ull;

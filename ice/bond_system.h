@@ -26,9 +26,11 @@ struct BondBreakEvent {
   std::uint64_t first = 0, second = 0;               // particle ids (ParticleStore::id; = index if none removed) [-]
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // bond centre [m]
   BondFailureMode mode = BondFailureMode::None;      // tension or shear
+  std::uint8_t unused[7] = {};                       // the padding after mode, zeroed: checkpoints are byte-deterministic
   double sigma = 0.0;                                // normal stress measure at break [Pa]
   double tau = 0.0;                                  // shear stress measure at break [Pa]
 };
+static_assert(sizeof(BondBreakEvent) == 8 * 9, "BondBreakEvent has padding that a checkpoint would write unzeroed");
 
 struct BondSystemConfig {
   // null: BeamStressCriterion(normalStress)

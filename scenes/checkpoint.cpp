@@ -20,7 +20,8 @@ void writeCheckpoint(const std::filesystem::path& file, const CheckpointHeader& 
   head.writeString(header.scene);
   head.write(header.threads);
   head.write(std::uint64_t(payload.size()));
-  head.write(fnv1a(payload.data(), payload.size()));
+  // the hash covers the header fields too (an edited thread count must not resume silently)
+  head.write(fnv1a(payload.data(), payload.size(), fnv1a(head.bytes().data(), head.bytes().size())));
   const std::filesystem::path tmp = file.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -106,12 +107,15 @@ std::string readCheckpoint(const std::filesystem::path& file, CheckpointHeader& 
     StateReader r(bytes.data() + kMagicSize, bytes.size() - kMagicSize);
     readHeaderFields(r, header, where);
     const std::uint64_t size = r.read<std::uint64_t>();
+    const std::size_t headerEnd = kMagicSize + r.position();  // the header fields end with the size
     const std::uint64_t hash = r.read<std::uint64_t>();
     if (size != r.remaining())
       throw CheckpointError(where + "truncated or padded: payload of " + std::to_string(size) + " bytes, " +
                             std::to_string(r.remaining()) + " present");
     const std::size_t at = kMagicSize + r.position();
-    if (fnv1a(bytes.data() + at, std::size_t(size)) != hash) throw CheckpointError(where + "corrupt (content hash differs)");
+    const std::uint64_t headerHash = fnv1a(bytes.data() + kMagicSize, headerEnd - kMagicSize);
+    if (fnv1a(bytes.data() + at, std::size_t(size), headerHash) != hash)
+      throw CheckpointError(where + "corrupt or edited (content hash of header and payload differs)");
     return at;
   });
   bytes.erase(0, offset);  // the payload, without a second copy of it

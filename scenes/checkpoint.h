@@ -13,7 +13,7 @@
 
 namespace icebond::scenes {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 2;  // 2: bond rows without sigma, tau, mode
+inline constexpr std::uint32_t kCheckpointFormatVersion = 3;  // 2: bond rows without sigma, tau, mode; 3: the hash covers the header
 
 struct CheckpointHeader {
   std::uint32_t formatVersion = kCheckpointFormatVersion;

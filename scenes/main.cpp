@@ -2,6 +2,8 @@
 #include <LinearMath/btScalar.h>
 
 #include <boost/program_options.hpp>
+#include <cmath>
+#include <functional>
 #include <exception>
 #include <fstream>
 #include <iostream>
@@ -12,6 +14,7 @@
 #include <omp.h>
 #endif
 
+#include "common/decimal.h"
 #include "scenes/checkpoint.h"
 #include "scenes/scene_common.h"
 #include "scenes/scene_registry.h"
@@ -137,27 +140,36 @@ int resumeCommand(const std::vector<std::string>& args) {
   scene->declare(params);
   const std::filesystem::path ini = std::filesystem::path(dir) / "scene.ini";
   params.loadIni(ini);
-  if (duration > 0 && vm.count("stability"))
+  const bool newDuration = !vm["duration"].defaulted();
+  if (newDuration && vm.count("stability"))
     throw icebond::ParameterError("resume: --stability reports and writes nothing; it takes no --duration");
-  if (duration > 0) {
-    params.set("duration", std::to_string(duration));
+  if (newDuration && !(std::isfinite(duration) && duration > 0))
+    throw icebond::ParameterError("parameter 'duration' = " + std::to_string(duration) +
+                                  " s is out of range: allowed (0, inf), and at least the checkpoint's time");
+  std::function<void()> rewriteSceneIni;
+  if (newDuration) {
+    params.set("duration", icebond::formatShortest(duration));
     params.validateAll();
-    // keep scene.ini the record of the run: the new duration, and the scene's derived notes
-    std::ifstream old(ini);
-    std::string line, derived;
-    bool inDerived = false;
-    while (std::getline(old, line)) {
-      if (line.rfind("# derived", 0) == 0) inDerived = true;
-      if (inDerived) derived += line + "\n";
-    }
-    old.close();
-    params.writeIni(ini, "IceBond " ICEBOND_VERSION " scene '" + scene->name + "' (duration extended by resume)");
-    std::ofstream(ini, std::ios::app) << "\n" << derived;
+    // keep scene.ini the record of the run: the new duration, and the scene's derived notes (written once
+    // the checkpoint has been checked against the run: a refused resume leaves scene.ini as it was)
+    rewriteSceneIni = [&params, ini, name = scene->name] {
+      std::ifstream old(ini);
+      std::string line, derived;
+      bool inDerived = false;
+      while (std::getline(old, line)) {
+        if (line.rfind("# derived", 0) == 0) inDerived = true;
+        if (inDerived) derived += line + "\n";
+      }
+      old.close();
+      params.writeIni(ini, "IceBond " ICEBOND_VERSION " scene '" + name + "' (duration extended by resume)");
+      std::ofstream(ini, std::ios::app) << "\n" << derived;
+    };
   }
   params.validateAll();
   icebond::scenes::setThreadCount(threads > 0 ? threads : header.threads);
   icebond::scenes::RunContext ctx{params, dir, 0, threads > 0 ? threads : header.threads, vm.count("quiet") > 0,
                                   &std::cout, 0.0, scene->name, vm.count("stability") > 0};
+  ctx.onResumeAccepted = rewriteSceneIni;
   auto stepped = scene->makeStepped();
   return icebond::scenes::resumeSteppedScene(*stepped, ctx);
 }

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "common/decimal.h"
 #include "scenes/checkpoint.h"
 #include "scenes/scene_common.h"
 
@@ -30,6 +31,16 @@ void writeRunCheckpoint(SteppedScene& scene, const RunContext& ctx, const std::s
   w.write(d.nextCheckpoint);
   w.write(std::int32_t(ctx.vtkEvery));
   w.write(ctx.checkpointEvery);
+  // the run's parameters (but its duration, which a resume may extend): a resume refuses a scene.ini
+  // edited in any of them
+  std::uint64_t keys = 0;
+  for (const auto& [key, spec] : ctx.params.specs()) keys += key != "duration";
+  w.write(keys);
+  for (const auto& [key, spec] : ctx.params.specs())
+    if (key != "duration") {
+      w.writeString(key);
+      w.writeString(spec.value);
+    }
   const auto files = scene.growingOutputs();
   w.write(std::uint64_t(files.size()));
   for (const auto& f : files) {
@@ -131,6 +142,17 @@ int resumeSteppedScene(SteppedScene& scene, const RunContext& ctx) {
   d.nextCheckpoint = r.read<double>();
   const int vtkEvery = r.read<std::int32_t>();
   const double checkpointEvery = r.read<double>();
+  const std::uint64_t keys = r.read<std::uint64_t>();
+  for (std::uint64_t k = 0; k < keys; ++k) {
+    const std::string key = r.readString(), value = r.readString();
+    if (!ctx.params.has(key))
+      throw CheckpointError("the checkpoint's run has parameter '" + key + "', which this scene does not know");
+    if (ctx.params.getText(key) != value)
+      throw ParameterError("parameter '" + key + "' = " + ctx.params.getText(key) + " in " +
+                           (ctx.outDir / "scene.ini").string() + " differs from the checkpointed run's " + value +
+                           ": the rest of the run would be another run. Restore it, or start a new run (only "
+                           "'duration' may change, with resume --duration)");
+  }
   const auto files = scene.growingOutputs();
   r.expectCount("output files", files.size());
   for (const auto& f : files) {
@@ -146,6 +168,11 @@ int resumeSteppedScene(SteppedScene& scene, const RunContext& ctx) {
     scene.reportStability(ctx.log ? *ctx.log : std::cout);
     return 0;
   }
+  if (scene.duration() < scene.time() - 1e-9 * scene.timeStep())
+    throw ParameterError("parameter 'duration' = " + formatShortest(scene.duration()) +
+                         " s is shorter than the checkpoint's time " + formatShortest(scene.time()) +
+                         " s: allowed [" + formatShortest(scene.time()) + ", inf)");
+  if (ctx.onResumeAccepted) ctx.onResumeAccepted();
   // outputs back to what they held at the checkpoint
   for (std::size_t k = 0; k < files.size(); ++k) {
     std::error_code ec;

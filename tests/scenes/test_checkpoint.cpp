@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -144,6 +145,68 @@ TEST(Checkpoint, SigintLeavesAResumableCheckpointAndCompleteRows) {
   EXPECT_EQ(slurp(whole / "broken_bonds.csv"), slurp(cut / "broken_bonds.csv"));
   fs::remove_all(whole);
   fs::remove_all(cut);
+}
+
+// The checkpoint's bytes are deterministic (the break records' padding is zeroed): the uninterrupted run
+// and the run resumed half-way end with the same checkpoint file. And the hash covers the header: a thread
+// count edited from 1 to 7 is refused, not resumed silently and not bitwise.
+TEST(Checkpoint, BytesAreDeterministicAndTheHashCoversTheHeader) {
+  const fs::path whole = freshDir("bytes_whole"), split = freshDir("bytes_split");
+  auto r = runCli("run spar-ice --out " + whole.string() + kCase + " --set duration=0.2 --checkpoint-every 0.1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = runCli("run spar-ice --out " + split.string() + kCase + " --set duration=0.1 --checkpoint-every 0.1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_GT(lastColumnValue(split / "timeseries.csv", "broken_bonds"), 0);  // break records are in the file
+  r = runCli("resume " + split.string() + " --duration 0.2 -q");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(slurp(whole / "checkpoint.bin"), slurp(split / "checkpoint.bin"));
+  // the header: 13-byte magic, format version (4), two strings (8-byte length + text), then the thread count
+  std::string bytes = slurp(split / "checkpoint.bin");
+  std::size_t at = 13 + 4;
+  for (int k = 0; k < 2; ++k) {
+    std::uint64_t length = 0;
+    std::memcpy(&length, bytes.data() + at, 8);
+    at += 8 + std::size_t(length);
+  }
+  std::int32_t threads = 0;
+  std::memcpy(&threads, bytes.data() + at, 4);
+  ASSERT_EQ(threads, 1);
+  threads = 7;
+  std::memcpy(bytes.data() + at, &threads, 4);
+  std::ofstream(split / "checkpoint.bin", std::ios::binary | std::ios::trunc) << bytes;
+  r = runCli("resume " + split.string() + " --duration 0.3 -q");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("edited"), std::string::npos) << r.output;
+  fs::remove_all(whole);
+  fs::remove_all(split);
+}
+
+// A resume continues the run it checkpointed or nothing: scene.ini edited in a key that changes the physics
+// is refused by name (extending the duration stays allowed), and so is a duration that is not a positive
+// number or is shorter than the checkpoint's time; a refused resume leaves scene.ini and summary.ini as they were.
+TEST(Checkpoint, ResumeRefusesAnEditedRunAndABadDuration) {
+  const fs::path dir = freshDir("edited");
+  auto r = runCli("run spar-ice --out " + dir.string() + kCase + " --set duration=0.04 --checkpoint-every 0.04");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string ini = slurp(dir / "scene.ini"), summary = slurp(dir / "summary.ini");
+  for (const std::string bad : {"-1", "nan", "0.02"}) {
+    r = runCli("resume " + dir.string() + " -q --duration " + bad);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("'duration'"), std::string::npos) << r.output;
+    EXPECT_EQ(slurp(dir / "scene.ini"), ini) << bad;
+    EXPECT_EQ(slurp(dir / "summary.ini"), summary) << bad;
+  }
+  const std::string edited = std::regex_replace(ini, std::regex("\nice-speed = 2\n"), "\nice-speed = 1.5\n");
+  ASSERT_NE(edited, ini);
+  std::ofstream(dir / "scene.ini", std::ios::trunc) << edited;
+  r = runCli("resume " + dir.string() + " -q --duration 0.08");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("'ice-speed' = 1.5"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(dir / "scene.ini"), edited);
+  std::ofstream(dir / "scene.ini", std::ios::trunc) << ini;
+  r = runCli("resume " + dir.string() + " -q --duration 0.08");
+  EXPECT_EQ(r.code, 0) << r.output;
+  fs::remove_all(dir);
 }
 
 TEST(Checkpoint, DamagedCheckpointsGiveAClearErrorNeverACrash) {
