@@ -71,7 +71,8 @@ int runCommand(const std::vector<std::string>& args) {
       "vtk-every", po::value(&vtkEvery)->default_value(0), "VTK particle snapshot every N output samples")(
       "threads", po::value(&threads)->default_value(0), "OpenMP threads (0: default)")(
       "checkpoint-every", po::value(&checkpointEvery)->default_value(0.0),
-      "write DIR/checkpoint.bin every SECONDS of simulated time (0: only on SIGINT/SIGTERM)")("quiet,q", "no progress");
+      "write DIR/checkpoint.bin every SECONDS of simulated time (0: only on SIGINT/SIGTERM)")(
+      "overwrite", "replace a run already in --out DIR (else such a folder is refused)")("quiet,q", "no progress");
   std::string sceneName;
   const po::variables_map vm = parseWithPositional(args, opts, "scene", sceneName);
   if (sceneName.empty()) {
@@ -107,6 +108,7 @@ int runCommand(const std::vector<std::string>& args) {
   icebond::scenes::setThreadCount(threads);
   icebond::scenes::RunContext ctx{params, out, vtkEvery, threads, vm.count("quiet") > 0, &std::cout, 0.0, ""};
   ctx.checkpointEvery = checkpointEvery;
+  ctx.overwrite = vm.count("overwrite") > 0;
   return icebond::scenes::runScene(*scene, params, ctx);
 }
 

@@ -89,8 +89,35 @@ void removeStaleOutputs(const std::filesystem::path& dir, std::ostream* log) {
 }
 }  // namespace
 
+namespace {
+// The files by which a folder is known to hold a run, and the other outputs that --overwrite removes with them
+// (snapshots: removeStaleOutputs).
+const char* const kRunMarkers[] = {"scene.ini", "summary.ini", "timeseries.csv", "checkpoint.bin"};
+const char* const kRunOutputs[] = {"scene.ini",           "summary.ini",       "statistics.ini",   "timeseries.csv",
+                                   "broken_bonds.csv",    "checkpoint.bin",    "checkpoint.bin.tmp", "design.txt",
+                                   "catenary_shape.csv",  "stiffness_6x6.csv", "offset_curve.csv", "nodes.csv",
+                                   "arctic_spar_moordyn.dat"};
+
+// A folder that holds a run is not reused silently: its files would be mixed with the new run's (a
+// broken-bond log of another scene beside the new one), or a checkpointed run lost.
+void claimOutputFolder(const std::filesystem::path& dir, bool overwrite, std::ostream* log) {
+  if (!std::filesystem::is_directory(dir)) return;
+  std::string found;
+  for (const char* marker : kRunMarkers)
+    if (std::filesystem::exists(dir / marker)) found += (found.empty() ? "" : ", ") + std::string(marker);
+  if (found.empty()) return;
+  if (!overwrite)
+    throw ParameterError("--out " + dir.string() + " holds a run (" + found + "): continue it with `icebond resume " +
+                         dir.string() + "`, give another --out, or give --overwrite to replace it");
+  int removed = 0;
+  for (const char* name : kRunOutputs) removed += std::filesystem::remove(dir / name) ? 1 : 0;
+  if (log) *log << "note: --overwrite: removed " << removed << " output file(s) of the earlier run in " << dir.string() << "\n";
+}
+}  // namespace
+
 int runScene(const SceneDefinition& scene, Parameters& params, const RunContext& context) {
   params.validateAll();
+  claimOutputFolder(context.outDir, context.overwrite, context.log);
   std::filesystem::create_directories(context.outDir);
   removeStaleOutputs(context.outDir, context.log);
   params.writeIni(context.outDir / "scene.ini", "IceBond " ICEBOND_VERSION " scene '" + scene.name + "'");

@@ -23,6 +23,7 @@ struct RunContext {
   double checkpointEvery = 0.0;  // simulated seconds between checkpoints (0: only on SIGINT/SIGTERM)
   std::string sceneName;         // the scene being run (checkpoints name it)
   bool stabilityReport = false;  // resume: report the checkpointed state's stability limit and stop
+  bool overwrite = false;        // run: replace the run in outDir (else a folder holding one is refused)
   // resume: called once the checkpoint has been checked against the run (before any output changes)
   std::function<void()> onResumeAccepted = nullptr;
 };

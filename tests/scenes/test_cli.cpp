@@ -114,6 +114,7 @@ TEST(Cli, BadInputGivesClearErrorAndNonZeroExit) {
       {"frobnicate", "unknown command"},
   };
   for (const auto& c : cases) {
+    fs::remove_all(out);  // (some refusals come after the folder is written: issue 28 item 6)
     const CliResult r = cli(c.args);
     EXPECT_NE(r.code, 0) << c.args;
     EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << "\n" << r.output;
@@ -135,14 +136,27 @@ TEST(Cli, RunThatCannotMeasureItsResultFails) {
 
 // A reused --out directory loses the earlier run's snapshots (with a note), and scene.ini records the
 // run's command-line options; --vtk-every on a scene without snapshots warns.
+// A folder that holds a run is refused (exit 2, naming resume and --overwrite), with the old run untouched;
+// --overwrite replaces it, leaving none of its files (snapshots, the broken-bond log of another scene) beside
+// the new run's.
 TEST(Cli, ReusedOutputDirectoryAndOptionsAreHandledOpenly) {
   const fs::path out = tempDir("reused");
-  ASSERT_EQ(cli("run impact --vtk-every 50 --out " + out.string()).code, 0);
-  ASSERT_TRUE(fs::exists(out / "particles.pvd"));
-  const CliResult r = cli("run free-decay --set duration=50 --vtk-every 5 --threads 1 --out " + out.string());
+  ASSERT_EQ(cli("run spar-ice -q --threads 1 --set domain-width=8 upstream-length=3 duration=0.01 --vtk-every 1 --out " +
+                out.string()).code, 0);
+  ASSERT_TRUE(fs::exists(out / "scene.pvd"));
+  ASSERT_TRUE(fs::exists(out / "broken_bonds.csv"));
+  const auto before = fs::last_write_time(out / "scene.ini");
+  CliResult r = cli("run impact --vtk-every 50 --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("icebond resume"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--overwrite"), std::string::npos) << r.output;
+  EXPECT_EQ(fs::last_write_time(out / "scene.ini"), before);
+  EXPECT_TRUE(fs::exists(out / "scene.pvd"));
+  r = cli("run free-decay --set duration=50 --vtk-every 5 --threads 1 --overwrite --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_FALSE(fs::exists(out / "particles.pvd"));
-  EXPECT_NE(r.output.find("snapshot/checkpoint file(s) of an earlier run"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "scene.pvd"));
+  EXPECT_FALSE(fs::exists(out / "broken_bonds.csv")) << "the earlier run's break log beside the new run";
+  EXPECT_NE(r.output.find("--overwrite: removed"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--vtk-every 5 has no effect"), std::string::npos) << r.output;
   std::ifstream ini(out / "scene.ini");
   std::stringstream text;

@@ -136,7 +136,7 @@ TEST(SparIce, MacroPropertiesGiveTheCalibratedBondsAndConflictWithMicroKeys) {
     EXPECT_EQ(a, b) << derived << " in scene.ini vs " << calibrated << " of the calibration";
   }
   // a macro and a micro key for the same property: an error naming both
-  r = icebond::testing::runCli(run + " bond-strength=0.3e6");
+  r = icebond::testing::runCli(run + " bond-strength=0.3e6 --overwrite");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("bond-strength"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("ice-flexural-strength"), std::string::npos) << r.output;
