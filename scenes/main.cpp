@@ -33,7 +33,7 @@ void printUsage(std::ostream& out) {
          "usage:\n"
          "  icebond --version\n"
          "  icebond run SCENE --out DIR [--set key=value]... [--config FILE] [--vtk-every N] [--threads T]\n"
-         "                    [--checkpoint-every SECONDS]\n"
+         "                    [--checkpoint-every SECONDS] [--overwrite]\n"
          "  icebond resume DIR [--threads T] [--duration S]   (continues a checkpointed or interrupted run)\n"
          "  icebond run SCENE --help          (lists the scene's parameters and defaults)\n"
          "  icebond bench NAME [--particles N] [--steps S] [--threads T]\n";
