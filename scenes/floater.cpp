@@ -550,6 +550,37 @@ FloaterModel prepareFloater(const FloaterDefinition& d) {
   return m;
 }
 
+std::array<double, 6> FloaterModel::staticRestoring() const {
+  std::array<double, 6> k{};
+  const double weightArm = definition.mass.mass * definition.water.gravity * definition.mass.centreOfGravity.z();
+  for (int i = 0; i < 6; ++i) k[i] = hydrostaticStiffness(i, i) + mooringStiffness(i, i) - (i == 3 || i == 4 ? weightArm : 0.0);
+  return k;
+}
+
+std::vector<std::string> FloaterModel::staticInstabilities() const {
+  std::vector<std::string> out;
+  const auto k = staticRestoring();
+  const double buoyancy = definition.water.density * definition.water.gravity * displacement.volume;
+  const char* names[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  for (int i : {2, 3, 4}) {
+    if (k[i] > 0) continue;
+    std::ostringstream m;
+    m.precision(6);
+    m << names[i] << ": ";
+    if (i == 2) {
+      m << "C33 + K33 = " << k[i] << " N/m";
+    } else {
+      const double hydrostatic = k[i] - mooringStiffness(i, i);
+      m << "C" << i + 1 << i + 1 << " + K" << i + 1 << i + 1 << " - m g z_G = " << k[i] << " N m/rad (GM = "
+        << (buoyancy > 0 ? hydrostatic / buoyancy : NAN) << " m: z_G = " << definition.mass.centreOfGravity.z()
+        << " m is above the metacentre)";
+    }
+    m << "; statically unstable, so no natural period exists in it";
+    out.push_back(m.str());
+  }
+  return out;
+}
+
 std::string FloaterModel::report() const {
   const FloaterDefinition& d = definition;
   std::ostringstream s;
@@ -581,7 +612,11 @@ std::string FloaterModel::report() const {
     << "; vertical load at rest " << mooringVerticalLoad << " N, K11 = " << mooringStiffness(0, 0) << " N/m\n"
     << "  linear natural periods [s]:";
   for (int i = 0; i < 6; ++i) s << " " << kDof[i] << " " << naturalPeriods[i];
-  s << "\n";
+  const auto k = staticRestoring();
+  const double buoyancy = d.water.density * d.water.gravity * displacement.volume;
+  s << "\n  static restoring: heave " << k[2] << " N/m, roll " << k[3] << " N m/rad, pitch " << k[4]
+    << " N m/rad (with the mooring and the weight's -m g z_G); GM roll " << (k[3] - mooringStiffness(3, 3)) / buoyancy
+    << " m, pitch " << (k[4] - mooringStiffness(4, 4)) / buoyancy << " m\n";
   for (const auto& w : warnings) s << "  warning: " << w << "\n";
   return s.str();
 }

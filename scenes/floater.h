@@ -121,6 +121,11 @@ struct FloaterModel {
   // DOF (the mode with the DOF's largest share of potential energy; A(w) at the mode's own
   // frequency with WAMIT, A_inf with strip theory) [s]
   std::array<double, 6> naturalPeriods{};
+  // The static restoring of each DOF at rest: C_ii + K_ii of the mooring, with the weight's -m g z_G in roll
+  // and pitch [N/m, N m/rad]; heave, roll and pitch must be positive for the floater to float upright.
+  std::array<double, 6> staticRestoring() const;
+  // "pitch: C55 + K55 - m g z_G = ... N m/rad (GM ... m)" for each of heave, roll, pitch that is not positive
+  std::vector<std::string> staticInstabilities() const;
   std::string report() const;
 };
 // Reads the WAMIT and MoorDyn files (or computes the BEM coefficients), runs the checks (ParameterError when

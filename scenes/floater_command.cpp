@@ -18,10 +18,23 @@ int floaterCommand(const std::vector<std::string>& args) {
                  "       icebond floater write-arctic-spar DIR\n";
     return 2;
   };
+  if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
+    std::cout << "usage: icebond floater check FILE|arctic-spar\n"
+                 "       icebond floater write-arctic-spar DIR\n"
+                 "check: reads the definition, runs its consistency checks and prints its model, static restoring\n"
+                 "and linear natural periods; exit 1 when it is statically unstable in heave, roll or pitch\n";
+    return 0;
+  }
   if (args.size() != 2) return usage();
   if (args[0] == "check") {
     const FloaterModel m = prepareFloater(readFloaterFile(resolveFloaterFile(args[1])));
     std::cout << m.report();
+    const auto unstable = m.staticInstabilities();
+    for (const auto& u : unstable) std::cerr << "error: floater '" << m.definition.name << "' " << u << "\n";
+    if (!unstable.empty()) {
+      std::cout << "checks FAILED: the floater is statically unstable\n";
+      return 1;
+    }
     std::cout << "checks passed" << (m.warnings.empty() ? "" : " (with warnings)") << "\n";
     return 0;
   }

@@ -6,6 +6,7 @@
 #include <functional>
 #include <exception>
 #include <fstream>
+#include <map>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -104,7 +105,16 @@ int runCommand(const std::vector<std::string>& args) {
   if (checkpointEvery > 0 && !scene->makeStepped)
     throw icebond::ParameterError("scene '" + scene->name + "' cannot be checkpointed (--checkpoint-every)");
   if (!config.empty()) params.loadIni(config);
-  for (const auto& s : sets) params.setAssignment(s);
+  {
+    std::map<std::string, std::string> given;  // --set twice for one key is a mistake, not an override
+    for (const auto& s : sets) {
+      const std::string key = icebond::trimmed(s.substr(0, s.find('=')));
+      if (const auto it = given.find(key); it != given.end() && s.find('=') != std::string::npos)
+        throw icebond::ParameterError("parameter '" + key + "' is set twice: --set " + it->second + " and --set " + s);
+      given[key] = s;
+      params.setAssignment(s);
+    }
+  }
   icebond::scenes::setThreadCount(threads);
   icebond::scenes::RunContext ctx{params, out, vtkEvery, threads, vm.count("quiet") > 0, &std::cout, 0.0, ""};
   ctx.checkpointEvery = checkpointEvery;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <iomanip>
 #include <sstream>
 
@@ -103,19 +104,33 @@ void Parameters::loadIni(const std::filesystem::path& file) {
     throw ParameterError("--config '" + file.string() + "' is a directory; give a file of key = value lines (e.g. DIR/scene.ini)");
   std::ifstream in(file);
   if (!in) throw ParameterError("cannot read config file '" + file.string() + "'");
+  // the rules of the floater files (scenes/ini_file.h): '#' or ';' comments, whole lines or after
+  // whitespace; each key once; no [sections] (a scene's keys have none)
   std::string line;
   int number = 0;
+  std::map<std::string, int> seen;
   while (std::getline(in, line)) {
     ++number;
+    const std::string where = file.string() + ":" + std::to_string(number) + ": ";
+    for (std::size_t k = 1; k < line.size(); ++k)
+      if ((line[k] == '#' || line[k] == ';') && (line[k - 1] == ' ' || line[k - 1] == '\t')) {
+        line.resize(k);
+        break;
+      }
     std::string t = trim(line);
-    if (t.empty() || t[0] == '#' || t[0] == ';' || t[0] == '[') continue;
+    if (t.empty() || t[0] == '#' || t[0] == ';') continue;
+    if (t[0] == '[')
+      throw ParameterError(where + "'" + t + "': a scene's keys have no [sections]; give key = value lines only");
     const auto eq = t.find('=');
-    if (eq == std::string::npos)
-      throw ParameterError(file.string() + ":" + std::to_string(number) + ": expected 'key = value', got '" + t + "'");
+    if (eq == std::string::npos) throw ParameterError(where + "expected 'key = value', got '" + t + "'");
+    const std::string key = trim(t.substr(0, eq));
+    if (const auto it = seen.find(key); it != seen.end())
+      throw ParameterError(where + "key '" + key + "' is given twice (first on line " + std::to_string(it->second) + ")");
+    seen[key] = number;
     try {
-      set(trim(t.substr(0, eq)), t.substr(eq + 1));
+      set(key, t.substr(eq + 1));
     } catch (const ParameterError& e) {
-      throw ParameterError(file.string() + ":" + std::to_string(number) + ": " + e.what());
+      throw ParameterError(where + e.what());
     }
   }
 }

@@ -242,3 +242,28 @@ TEST(Cli, BenchPrintsParticleStepsPerSecondLast) {
   last = last.substr(last.find_last_of('\n') + 1);
   EXPECT_EQ(last.rfind("particle_steps_per_s=", 0), 0u) << last;
 }
+
+// --config files follow the rules of the floater files: inline comments, each key once, no [sections]; and
+// --set twice for one key is an error, not a silent override.
+TEST(Cli, ConfigFilesAndSetFollowOneRule) {
+  const fs::path out = tempDir("config");
+  fs::create_directories(out);
+  auto config = [&](const std::string& text) {
+    std::ofstream(out / "c.ini", std::ios::trunc) << text;
+    return cli("run impact -q --config " + (out / "c.ini").string() + " --out " + (out / "run").string());
+  };
+  CliResult r = config("speed = 0.5   # an inline comment\n");
+  EXPECT_EQ(r.code, 0) << r.output;
+  fs::remove_all(out / "run");
+  r = config("speed = 0.5\nspeed = 0.7\n");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("'speed' is given twice (first on line 1)"), std::string::npos) << r.output;
+  r = config("[impact]\nspeed = 0.5\n");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("[sections]"), std::string::npos) << r.output;
+  r = cli("run impact -q --set speed=0.5 --set speed=0.7 --out " + (out / "run2").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("'speed' is set twice"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "run2"));
+  fs::remove_all(out);
+}

@@ -586,3 +586,29 @@ TEST(Floater, MeshHullMustBeClosedConvexAndWithWamit) {
   e = errorOf([&] { readFloaterFile(writeFile(d / "c.ini", text)); });
   EXPECT_NE(e.find("needs 'hydrodynamics.model' = wamit"), std::string::npos) << e;
 }
+
+// `floater check` of a floater whose centre of gravity is above its metacentre (the shipped Arctic Spar with its
+// CG raised to 40 m above the waterline): it names the unstable DOF with C55 + K55 - m g z_G and GM, and exits 1
+// (it had printed "checks passed" and a pitch period of "inf"). GM of the shipped spar: C55 / (rho g V) - z_G
+// (Newman 1977, "Marine Hydrodynamics", section 6.16), the same number the report prints.
+TEST(Floater, CheckRefusesAStaticallyUnstableFloater) {
+  const fs::path d = scratch("unstable");
+  FloaterDefinition f = readFloaterFile(arcticSparFloaterFile());
+  const FloaterModel shipped = prepareFloater(f);
+  const double buoyancy = f.water.density * f.water.gravity * shipped.displacement.volume;
+  const double gm = shipped.hydrostaticStiffness(4, 4) / buoyancy - f.mass.mass * f.water.gravity *
+                                                                         f.mass.centreOfGravity.z() / buoyancy;
+  EXPECT_GT(gm, 0.0);
+  EXPECT_NEAR((shipped.staticRestoring()[4] - shipped.mooringStiffness(4, 4)) / buoyancy, gm, 1e-9 * gm);
+  EXPECT_TRUE(shipped.staticInstabilities().empty());
+  f.mass.centreOfGravity.z() = 40.0;
+  const fs::path file = d / "top_heavy.ini";
+  writeFloaterFile(f, file, "the shipped Arctic Spar with its centre of gravity 40 m above the waterline (test copy)");
+  const auto r = icebond::testing::runCli("floater check " + file.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("pitch: C55 + K55 - m g z_G = -"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("roll: C44 + K44 - m g z_G = -"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("GM = -"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("checks passed"), std::string::npos) << r.output;
+  EXPECT_EQ(icebond::testing::runCli("floater --help").code, 0);
+}
