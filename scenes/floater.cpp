@@ -581,6 +581,15 @@ std::vector<std::string> FloaterModel::staticInstabilities() const {
   return out;
 }
 
+void FloaterModel::requireStaticStability(const std::string& use) const {
+  const auto unstable = staticInstabilities();
+  if (unstable.empty()) return;
+  std::string m = "floater '" + definition.name + "' (" + definition.file.string() + ") is statically unstable: ";
+  for (std::size_t k = 0; k < unstable.size(); ++k) m += (k ? "; " : "") + unstable[k];
+  throw ParameterError(m + ". " + use + " needs a floater that rests upright (icebond floater check shows its "
+                       "static restoring)");
+}
+
 std::string FloaterModel::report() const {
   const FloaterDefinition& d = definition;
   std::ostringstream s;

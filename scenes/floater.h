@@ -126,6 +126,8 @@ struct FloaterModel {
   std::array<double, 6> staticRestoring() const;
   // "pitch: C55 + K55 - m g z_G = ... N m/rad (GM ... m)" for each of heave, roll, pitch that is not positive
   std::vector<std::string> staticInstabilities() const;
+  // Throws a ParameterError naming the unstable DOFs when there are any (`use` says what needs stability).
+  void requireStaticStability(const std::string& use) const;
   std::string report() const;
 };
 // Reads the WAMIT and MoorDyn files (or computes the BEM coefficients), runs the checks (ParameterError when

@@ -50,6 +50,7 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
   if (!s.floaterFile.empty()) {
     // a floater definition: the same path for every platform (scenes/floater.h)
     const FloaterModel model = prepareFloater(readFloaterFile(s.floaterFile));
+    model.requireStaticStability("free-decay (a decay about a stable rest)");
     if (log) *log << model.report();
     const FloaterDefinition& fd = model.definition;
     r.floaterName = fd.name;
@@ -177,6 +178,15 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
   const double toOut = s.dof < 3 ? 1.0 : 180.0 / M_PI;
   auto sample = [&](btx::IceWorld&) {
     const hydro::HullState& st = hull.state();
+    // a hull that went non-finite (a statically unstable floater capsizes) ends the run here: the rows so
+    // far stay, and no summary claims a period or damping measured from it
+    if (!st.position.allFinite() || !st.velocity.allFinite()) {
+      std::ostringstream m;
+      m << "free-decay: the hull's state is not finite at t = " << st.time << " s (last finite sample at t = "
+        << (times.empty() ? 0.0 : times.back()) << " s); no period or damping ratio is measured. A floater that is "
+        << "statically unstable capsizes: `icebond floater check` prints its static restoring and GM";
+      throw std::runtime_error(m.str());
+    }
     row.clear();
     row.push_back(st.time);
     for (int i = 0; i < 6; ++i) row.push_back(i < 3 ? st.position(i) : st.position(i) * 180.0 / M_PI);

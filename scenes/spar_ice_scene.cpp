@@ -428,6 +428,7 @@ void SparIceScene::build(const RunContext& ctx) {
   hydro::WaterProperties water;
   if (floater != "design") {
     m_floater = prepareFloater(readFloaterFile(resolveFloaterFile(floater)));
+    m_floater->requireStaticStability("spar-ice");
     if (mooringKind == "spring")
       throw ParameterError("parameter 'mooring' = spring is the built-in design's stand-in (floater=design); floater '" +
                            floater + "' brings its own mooring");

@@ -611,4 +611,11 @@ TEST(Floater, CheckRefusesAStaticallyUnstableFloater) {
   EXPECT_NE(r.output.find("GM = -"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("checks passed"), std::string::npos) << r.output;
   EXPECT_EQ(icebond::testing::runCli("floater --help").code, 0);
+  // and the scenes refuse it up front: free-decay wrote a period and a damping ratio of such a floater's NaN
+  // run and exited 0; now no summary claims anything
+  const auto decay = icebond::testing::runCli("run free-decay -q --set floater=" + file.string() +
+                                              " dof=pitch offset=2 duration=100 --out " + (d / "decay").string());
+  EXPECT_EQ(decay.code, 2) << decay.output;
+  EXPECT_NE(decay.output.find("statically unstable: roll"), std::string::npos) << decay.output;
+  EXPECT_FALSE(fs::exists(d / "decay" / "summary.ini"));
 }
