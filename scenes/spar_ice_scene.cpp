@@ -251,9 +251,11 @@ InitialOffset chooseInitialOffset(const Parameters& p, const btx::IceWorldConfig
 }
 
 void declareSparIce(Parameters& p) {
-  p.positive("ice-thickness", 2.0, "m", "level-ice thickness h (particle diameter from Eq. 8)");
+  // (the ranges are those the scene's parts enforce, so that --help shows them: the calibration beam's
+  // thickness, the feed's speed, the bond store's strengths)
+  p.real("ice-thickness", 2.0, "m", "level-ice thickness h (particle diameter from Eq. 8)", 0.05, 100.0);
   p.integer("ice-layers", 3, "close-packed layers through the thickness", 1, 10);
-  p.positive("ice-speed", 0.5, "m/s", "drift speed along +x (the paper: 0.1, 0.3, 0.5)");
+  p.real("ice-speed", 0.5, "m/s", "drift speed along +x (the paper: 0.1, 0.3, 0.5)", 0.0, 100.0, false, true);
   p.text("feed", "yes", "continuous ice feed at the upstream boundary (no: the initial sheet only)", {"yes", "no"});
   p.real("domain-width", 0.0, "m", "domain width along y (0: waterline diameter + 2 l, l the characteristic length)",
          0.0, 1e5);
@@ -279,7 +281,8 @@ void declareSparIce(Parameters& p) {
          "$XDG_CACHE_HOME/icebond/calibration or ~/.cache/icebond/calibration)");
   p.real("bond-youngs-modulus", 0.0, "Pa", "bond modulus E in kn = E / D (micro, for experts; 0: ice-youngs-modulus)",
          0.0, 1e12);
-  p.positive("bond-strength", 0.49e6, "Pa", "critical bond stress sigma_c (and tau_c unless bond-shear-strength)");
+  p.real("bond-strength", 0.49e6, "Pa", "critical bond stress sigma_c (and tau_c unless bond-shear-strength)", 0.0,
+         1e12, false, true);
   p.real("bond-shear-strength", 0.0, "Pa", "critical bond shear stress tau_c (0: = bond-strength)", 0.0, 1e9);
   p.real("bond-damping", 0.0, "-", "viscous bond damping ratio", 0.0, 1.0);
   declareMaterial(p, "ice", ice::defaultIce());

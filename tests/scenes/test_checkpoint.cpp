@@ -26,9 +26,10 @@ using icebond::testing::runCli;
 namespace {
 
 // A narrow periodic strip jammed against the hull: contact and breaking from the first steps.
-const std::string kCase =
-    " --threads 1 -q --set domain-width=8 upstream-length=3 ice-speed=2 mooring=lumped-mass output-interval=0.01 "
+const std::string kCaseWithoutInterval =
+    " --threads 1 -q --set domain-width=8 upstream-length=3 ice-speed=2 mooring=lumped-mass "
     "ice-gap=0.02 initial-sheet=upstream dt=5e-5";
+const std::string kCase = kCaseWithoutInterval + " output-interval=0.01";
 
 std::string slurp(const fs::path& f) {
   std::ifstream in(f, std::ios::binary);
@@ -77,7 +78,7 @@ TEST(Checkpoint, ResumedMidContactWhileBondsBreakIsBitwiseTheUninterruptedRun) {
 
 TEST(Checkpoint, SigintLeavesAResumableCheckpointAndCompleteRows) {
   const fs::path whole = freshDir("ref"), cut = freshDir("sigint");
-  auto r = runCli("run spar-ice --out " + whole.string() + kCase + " --set duration=0.6 output-interval=0.002");
+  auto r = runCli("run spar-ice --out " + whole.string() + kCaseWithoutInterval + " --set duration=0.6 output-interval=0.002");
   ASSERT_EQ(r.code, 0) << r.output;
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);

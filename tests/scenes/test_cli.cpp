@@ -105,8 +105,10 @@ TEST(Cli, BadInputGivesClearErrorAndNonZeroExit) {
       // the outputs' size checked against the disk before the first row (4e8 rows, about 600 GB; 8e8 steps)
       {"run spar-ice --out " + out.string() + " --set duration=4e4 --set output-interval=1e-4 --set domain-width=8 "
        "--set upstream-length=3", "GB free under"},
-      // memory checked before the allocation (4.7e8 particles, 450 GB)
-      {"run spar-ice --out " + out.string() + " --set ice-thickness=0.01", "of memory available"},
+      // a thickness below the calibration beam's range, named as the user's key
+      {"run spar-ice --out " + out.string() + " --set ice-thickness=0.01", "'ice-thickness' = 0.01 m is out of range"},
+      // memory checked before the allocation (5.4e7 particles, 52 GB)
+      {"run spar-ice --out " + out.string() + " --set domain-width=1e5", "of memory available"},
       {"run impact --out " + out.string() + " --config /no/such/file.ini", "cannot read config file"},
       {"run impact --out " + out.string() + " --set mode=cube", "not one of"},
       {"run impact", "--out"},

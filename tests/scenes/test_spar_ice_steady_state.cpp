@@ -84,9 +84,8 @@ TEST(SparIceSteadyState, TheDefaultSceneIsThePapersBaseIceWithCalibratedBonds) {
 
 TEST(SparIceSteadyState, ARunFromAnOffsetIsRepeatableAndResumesBitwise) {
   const fs::path dir = scratch("offset");
-  const std::string offset =
-      " --set initial-offset=mean-load offset-ice-Fx=1.5e6 offset-ice-Fz=1e6 offset-ice-My=1.2e7 duration=0.16";
-  const std::string base = "run spar-ice" + kSmall + offset;
+  const std::string offset = " --set initial-offset=mean-load offset-ice-Fx=1.5e6 offset-ice-Fz=1e6 offset-ice-My=1.2e7";
+  const std::string base = "run spar-ice" + kSmall + offset + " duration=0.16";
   auto r = icebond::testing::runCli(base + " --out " + (dir / "a").string());
   ASSERT_EQ(r.code, 0) << r.output;
   r = icebond::testing::runCli(base + " --out " + (dir / "b").string());

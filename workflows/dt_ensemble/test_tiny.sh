@@ -30,7 +30,11 @@ for row in csv.DictReader(open(work + "/results/members.csv")):
     limit = float(re.search(r"#\s*derived:\s*stability-limit\s*=\s*(\S+)", ini).group(1))
     ratio = float(row["dt_s"]) / limit
     f = float(row["fraction"])
-    if not (0.95 * f <= ratio <= f * (1 + 1e-12)):
+    # dt = output-interval / n with n the smallest whole number that keeps dt <= f limit: then
+    # f limit < output-interval / (n - 1), so dt / (f limit) > (n - 1) / n
+    interval = float(re.search(r"(?m)^output-interval\s*=\s*(\S+)", ini).group(1))
+    n = round(interval / float(row["dt_s"]))
+    if not ((n - 1) / n * f <= ratio <= f * (1 + 1e-12)):
         print("FAIL: member %s of fraction %g runs at %.4f of the limit" % (row["member"], f, ratio)); sys.exit(1)
 PY
 out="$(run -n 2>&1)"
