@@ -353,7 +353,7 @@ class SparIceScene final : public SteppedScene {
   // ones are. Counted over the break log so far (a resumed run recounts it; no state of its own).
   std::size_t countBoundaryBreaks() {
     const auto& events = m_bonds->events();
-    const double reach = m_feed->boundaryX() + (m_drivenColumns + 2) * m_domain.diameter;
+    const double reach = m_feed->boundaryX() + (m_feed->config().drivenColumns + 2) * m_domain.diameter;
     for (; m_boundaryCounted < events.size(); ++m_boundaryCounted)
       m_boundaryBroken += events[m_boundaryCounted].position.x() < reach;
     return m_boundaryBroken;
@@ -397,7 +397,6 @@ class SparIceScene final : public SteppedScene {
   std::int64_t m_samples = 0, m_stepsSummed = 0;
   std::uint64_t m_brokenWritten = 0;
   std::vector<double> m_vtkTimes;  // snapshot times at the checkpoint (a resume restores the .pvd)
-  int m_drivenColumns = 0;
   std::size_t m_boundaryCounted = 0, m_boundaryBroken = 0;  // break events looked at, and those at the boundary
 };
 
@@ -460,17 +459,17 @@ void SparIceScene::build(const RunContext& ctx) {
   m_domain = sparIceDomain(p, m_waterlineRadius, water.density, water.gravity);
   const bool periodic = p.getText("lateral-boundary") == "periodic";
   const double d = m_domain.diameter, r = 0.5 * d, rowPitch = d * std::sqrt(3.0) / 2.0;
+  // the initial sheet's length along x: upstream of the hull, and with the channel on to the removal line
+  const bool channel = p.getText("initial-sheet") == "channel";
+  const double gap = p.getReal("ice-gap");
+  const double sheetLength =
+      m_domain.upstreamLength + (channel ? m_waterlineRadius + gap + m_domain.downstreamLength : 0.0);
   // the sheet's memory first, before a calibration that a sheet too fine for the machine would waste
-  {
-    const bool channelSheet = p.getText("initial-sheet") == "channel";
-    const double lengthX = m_domain.upstreamLength +
-                           (channelSheet ? m_waterlineRadius + p.getReal("ice-gap") + m_domain.downstreamLength : 0.0);
-    checkMemoryEstimate(double(p.getInteger("ice-layers")) * m_domain.rows * (lengthX / d + 1.0),
-                        kBondedSheetBytesPerParticle,
-                        "the sheet of 'ice-thickness' = " + p.getText("ice-thickness") + " m (particle diameter " +
-                            std::to_string(d) + " m) over 'domain-width' x 'upstream-length' (" +
-                            std::to_string(m_domain.width) + " x " + std::to_string(lengthX) + " m)");
-  }
+  checkMemoryEstimate(double(p.getInteger("ice-layers")) * m_domain.rows * (sheetLength / d + 1.0),
+                      kBondedSheetBytesPerParticle,
+                      "the sheet of 'ice-thickness' = " + p.getText("ice-thickness") + " m (particle diameter " +
+                          std::to_string(d) + " m) over 'domain-width' x 'upstream-length' (" +
+                          std::to_string(m_domain.width) + " x " + std::to_string(sheetLength) + " m)");
 
   btx::IceWorldConfig wc;
   // (scene.ini lists every key, so a rerun or resume sets dt-fraction too: only a changed one conflicts)
@@ -535,9 +534,7 @@ void SparIceScene::build(const RunContext& ctx) {
   ice::IceSheetSpec spec;
   spec.thickness = p.getReal("ice-thickness");
   spec.layers = int(p.getInteger("ice-layers"));
-  const bool channel = p.getText("initial-sheet") == "channel";
-  const double gap = p.getReal("ice-gap");
-  spec.lengthX = m_domain.upstreamLength + (channel ? m_waterlineRadius + gap + m_domain.downstreamLength : 0.0);
+  spec.lengthX = sheetLength;
   spec.rows = m_domain.rows;
   spec.widthY = m_domain.width;
   spec.origin = {x0 - m_waterlineRadius - gap - m_domain.upstreamLength, originY};
@@ -559,7 +556,6 @@ void SparIceScene::build(const RunContext& ctx) {
   ice::IceFeedConfig fc;
   fc.speed = speed;
   fc.drivenColumns = int(p.getInteger("driven-rows"));
-  m_drivenColumns = fc.drivenColumns;
   fc.pushAlongXOnly = p.getText("feed-push") == "x";
   fc.insert = p.getText("feed") == "yes";
   fc.removeBeyondX = x0 + m_domain.downstreamLength;

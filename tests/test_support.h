@@ -2,6 +2,9 @@
 // Helpers shared by the test programs.
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <sys/wait.h>
 
@@ -10,6 +13,12 @@
 #endif
 
 namespace icebond::testing {
+
+// A file's whole content, bytes as they are ("" when it cannot be read).
+inline std::string fileText(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
 
 // Small systems run on one thread inside a test (a parallel region costs more than the work, far
 // more on a shared machine); the previous thread count is restored at scope exit.

@@ -31,10 +31,7 @@ const std::string kCaseWithoutInterval =
     "ice-gap=0.02 initial-sheet=upstream dt=5e-5";
 const std::string kCase = kCaseWithoutInterval + " output-interval=0.01";
 
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using icebond::testing::fileText;
 
 fs::path freshDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("icebond_ckpt_" + name + "_" + std::to_string(::getpid()));
@@ -70,8 +67,8 @@ TEST(Checkpoint, ResumedMidContactWhileBondsBreakIsBitwiseTheUninterruptedRun) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_GT(lastColumnValue(whole / "timeseries.csv", "broken_bonds"), brokenAtCheckpoint)
       << "bonds must keep breaking after the checkpoint";
-  EXPECT_EQ(slurp(whole / "timeseries.csv"), slurp(split / "timeseries.csv"));
-  EXPECT_EQ(slurp(whole / "broken_bonds.csv"), slurp(split / "broken_bonds.csv"));
+  EXPECT_EQ(fileText(whole / "timeseries.csv"), fileText(split / "timeseries.csv"));
+  EXPECT_EQ(fileText(whole / "broken_bonds.csv"), fileText(split / "broken_bonds.csv"));
   fs::remove_all(whole);
   fs::remove_all(split);
 }
@@ -105,7 +102,7 @@ TEST(Checkpoint, SigintLeavesAResumableCheckpointAndCompleteRows) {
   ASSERT_TRUE(WIFEXITED(status)) << "the run must exit, not die by the signal";
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
   ASSERT_TRUE(fs::exists(cut / "checkpoint.bin"));
-  EXPECT_NE(slurp(cut / "summary.ini").find("complete=false"), std::string::npos);
+  EXPECT_NE(fileText(cut / "summary.ini").find("complete=false"), std::string::npos);
   // every row is complete: as many fields as the header
   {
     std::ifstream in(cut / "timeseries.csv");
@@ -122,13 +119,13 @@ TEST(Checkpoint, SigintLeavesAResumableCheckpointAndCompleteRows) {
   }
   // the VTK indexes name only files that exist, and every snapshot's blocks exist
   {
-    const std::string pvd = slurp(cut / "scene.pvd");
+    const std::string pvd = fileText(cut / "scene.pvd");
     std::regex entry("file=\"([^\"]+)\"");
     int snapshots = 0;
     for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), entry); it != std::sregex_iterator(); ++it) {
       const fs::path vtm = cut / (*it)[1].str();
       ASSERT_TRUE(fs::exists(vtm)) << vtm;
-      const std::string blocks = slurp(vtm);
+      const std::string blocks = fileText(vtm);
       int count = 0;
       for (auto b = std::sregex_iterator(blocks.begin(), blocks.end(), entry); b != std::sregex_iterator(); ++b, ++count)
         EXPECT_TRUE(fs::exists(vtm.parent_path() / (*b)[1].str())) << (*b)[1].str();
@@ -136,14 +133,14 @@ TEST(Checkpoint, SigintLeavesAResumableCheckpointAndCompleteRows) {
       ++snapshots;
     }
     EXPECT_GT(snapshots, 0);
-    const std::string particles = slurp(cut / "particles.pvd");
+    const std::string particles = fileText(cut / "particles.pvd");
     EXPECT_EQ(std::distance(std::sregex_iterator(particles.begin(), particles.end(), entry), std::sregex_iterator()),
               snapshots);
   }
   r = runCli("resume " + cut.string() + " -q");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(slurp(whole / "timeseries.csv"), slurp(cut / "timeseries.csv"));
-  EXPECT_EQ(slurp(whole / "broken_bonds.csv"), slurp(cut / "broken_bonds.csv"));
+  EXPECT_EQ(fileText(whole / "timeseries.csv"), fileText(cut / "timeseries.csv"));
+  EXPECT_EQ(fileText(whole / "broken_bonds.csv"), fileText(cut / "broken_bonds.csv"));
   fs::remove_all(whole);
   fs::remove_all(cut);
 }
@@ -160,9 +157,9 @@ TEST(Checkpoint, BytesAreDeterministicAndTheHashCoversTheHeader) {
   ASSERT_GT(lastColumnValue(split / "timeseries.csv", "broken_bonds"), 0);  // break records are in the file
   r = runCli("resume " + split.string() + " --duration 0.2 -q");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(slurp(whole / "checkpoint.bin"), slurp(split / "checkpoint.bin"));
+  EXPECT_EQ(fileText(whole / "checkpoint.bin"), fileText(split / "checkpoint.bin"));
   // the header: 13-byte magic, format version (4), two strings (8-byte length + text), then the thread count
-  std::string bytes = slurp(split / "checkpoint.bin");
+  std::string bytes = fileText(split / "checkpoint.bin");
   std::size_t at = 13 + 4;
   for (int k = 0; k < 2; ++k) {
     std::uint64_t length = 0;
@@ -189,13 +186,13 @@ TEST(Checkpoint, ResumeRefusesAnEditedRunAndABadDuration) {
   const fs::path dir = freshDir("edited");
   auto r = runCli("run spar-ice --out " + dir.string() + kCase + " --set duration=0.04 --checkpoint-every 0.04");
   ASSERT_EQ(r.code, 0) << r.output;
-  const std::string ini = slurp(dir / "scene.ini"), summary = slurp(dir / "summary.ini");
+  const std::string ini = fileText(dir / "scene.ini"), summary = fileText(dir / "summary.ini");
   for (const std::string bad : {"-1", "nan", "0.02"}) {
     r = runCli("resume " + dir.string() + " -q --duration " + bad);
     EXPECT_EQ(r.code, 2) << bad << ": " << r.output;
     EXPECT_NE(r.output.find("'duration'"), std::string::npos) << r.output;
-    EXPECT_EQ(slurp(dir / "scene.ini"), ini) << bad;
-    EXPECT_EQ(slurp(dir / "summary.ini"), summary) << bad;
+    EXPECT_EQ(fileText(dir / "scene.ini"), ini) << bad;
+    EXPECT_EQ(fileText(dir / "summary.ini"), summary) << bad;
   }
   const std::string edited = std::regex_replace(ini, std::regex("\nice-speed = 2\n"), "\nice-speed = 1.5\n");
   ASSERT_NE(edited, ini);
@@ -203,7 +200,7 @@ TEST(Checkpoint, ResumeRefusesAnEditedRunAndABadDuration) {
   r = runCli("resume " + dir.string() + " -q --duration 0.08");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("'ice-speed' = 1.5"), std::string::npos) << r.output;
-  EXPECT_EQ(slurp(dir / "scene.ini"), edited);
+  EXPECT_EQ(fileText(dir / "scene.ini"), edited);
   std::ofstream(dir / "scene.ini", std::ios::trunc) << ini;
   r = runCli("resume " + dir.string() + " -q --duration 0.08");
   EXPECT_EQ(r.code, 0) << r.output;
@@ -214,7 +211,7 @@ TEST(Checkpoint, DamagedCheckpointsGiveAClearErrorNeverACrash) {
   const fs::path dir = freshDir("damaged");
   auto r = runCli("run spar-ice --out " + dir.string() + kCase + " --set duration=0.02 --checkpoint-every 0.01");
   ASSERT_EQ(r.code, 0) << r.output;
-  const std::string good = slurp(dir / "checkpoint.bin");
+  const std::string good = fileText(dir / "checkpoint.bin");
   ASSERT_GT(good.size(), 1000u);
   auto tryResume = [&](const std::string& bytes, const std::string& expect) {
     std::ofstream(dir / "checkpoint.bin", std::ios::binary | std::ios::trunc) << bytes;
@@ -248,7 +245,7 @@ TEST(Checkpoint, StabilityReportOfACheckpointWritesNothing) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.output, m, setup)) << r.output;
   const double atSetup = std::stod(m[1].str());
-  const std::string csv = slurp(d / "timeseries.csv"), ckpt = slurp(d / "checkpoint.bin");
+  const std::string csv = fileText(d / "timeseries.csv"), ckpt = fileText(d / "checkpoint.bin");
   r = runCli("resume " + d.string() + " --stability");
   ASSERT_EQ(r.code, 0) << r.output;
   const std::regex line("bonds only: +limit ([0-9.e+-]+) s[^\\n]*\\n +bonds \\+ contacts: +limit ([0-9.e+-]+) s");
@@ -256,7 +253,7 @@ TEST(Checkpoint, StabilityReportOfACheckpointWritesNothing) {
   const double bondsOnly = std::stod(m[1].str()), withContacts = std::stod(m[2].str());
   EXPECT_NEAR(bondsOnly, atSetup, 0.01 * atSetup);
   EXPECT_LE(withContacts, bondsOnly * (1 + 1e-3));
-  EXPECT_EQ(slurp(d / "timeseries.csv"), csv);
-  EXPECT_EQ(slurp(d / "checkpoint.bin"), ckpt);
+  EXPECT_EQ(fileText(d / "timeseries.csv"), csv);
+  EXPECT_EQ(fileText(d / "checkpoint.bin"), ckpt);
   fs::remove_all(d);
 }

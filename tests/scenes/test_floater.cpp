@@ -37,12 +37,7 @@ fs::path scratch(const std::string& name) {
   return d;
 }
 
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using icebond::testing::fileText;
 
 fs::path writeFile(const fs::path& f, const std::string& text) {
   std::ofstream(f) << text;
@@ -87,7 +82,7 @@ TEST(Floater, ShippedArcticSparFilesAreTheDesignCalculationsOutput) {
   const fs::path d = scratch("shipped");
   writeArcticSparFloater(d);
   for (const char* f : {"arctic_spar.ini", "arctic_spar_mooring.dat"})
-    EXPECT_EQ(slurp(d / f), slurp(arcticSparFloaterFile().parent_path() / f))
+    EXPECT_EQ(fileText(d / f), fileText(arcticSparFloaterFile().parent_path() / f))
         << f << " differs from the design: regenerate with `icebond floater write-arctic-spar floaters/arctic_spar`";
 }
 
@@ -146,7 +141,7 @@ TEST(Floater, ArcticSparFileWithStripTheoryReproducesTheBuiltInDesignFreeDecayBi
     s.floaterFile = stripTheoryArcticSpar(d).string();
     const FreeDecayResult r = runFreeDecay(s, (d / "file.csv").string());
     EXPECT_EQ(r.floaterName, "Arctic Spar");
-    const std::string design = slurp(d / "design.csv"), file = slurp(d / "file.csv");
+    const std::string design = fileText(d / "design.csv"), file = fileText(d / "file.csv");
     ASSERT_GT(design.size(), 1000u);
     EXPECT_EQ(design, file) << "mooring model " << int(mooring);
   }
@@ -161,10 +156,10 @@ TEST(Floater, ArcticSparFileWithStripTheoryReproducesTheBuiltInDesignSparIceBitw
                                             (f == "design" ? f : strip));
     ASSERT_EQ(r.code, 0) << r.output;
   }
-  const std::string a = slurp(d / "design" / "timeseries.csv"), b = slurp(d / "arctic-spar" / "timeseries.csv");
+  const std::string a = fileText(d / "design" / "timeseries.csv"), b = fileText(d / "arctic-spar" / "timeseries.csv");
   ASSERT_GT(a.size(), 1000u);
   EXPECT_EQ(a, b);
-  EXPECT_EQ(slurp(d / "design" / "broken_bonds.csv"), slurp(d / "arctic-spar" / "broken_bonds.csv"));
+  EXPECT_EQ(fileText(d / "design" / "broken_bonds.csv"), fileText(d / "arctic-spar" / "broken_bonds.csv"));
 }
 
 // The shipped default: the radiation BEM of the profile with the lid that removes the irregular frequencies
@@ -392,7 +387,7 @@ TEST(Floater, BuoyancyCheckTripsWithBothValuesOrWarns) {
 
 TEST(Floater, DisplacementCheckTripsWhenWamitAndProfileDisagree) {
   const fs::path d = scratch("displacement");
-  std::string text = slurp(shippedFloaterDirectory() / "oc3_hywind" / "oc3_hywind.ini");
+  std::string text = fileText(shippedFloaterDirectory() / "oc3_hywind" / "oc3_hywind.ini");
   // the published file passes; with the taper left out (a 9.4-m cylinder to the top) it must not
   EXPECT_NO_THROW(prepareFloater(readFloaterFile(shippedFloaterDirectory() / "oc3_hywind" / "oc3_hywind.ini")));
   const std::string from = "profile = -120 4.7, -12 4.7, -4 3.25, 10 3.25";

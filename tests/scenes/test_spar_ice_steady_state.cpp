@@ -22,12 +22,7 @@ fs::path scratch(const std::string& name) {
   return d;
 }
 
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using icebond::testing::fileText;
 
 // "key = value" or "key=value" (derived: only behind "# derived: ", scene.ini's notes); NaN when absent
 double iniValue(const fs::path& file, const std::string& key, bool derived = false) {
@@ -90,8 +85,8 @@ TEST(SparIceSteadyState, ARunFromAnOffsetIsRepeatableAndResumesBitwise) {
   ASSERT_EQ(r.code, 0) << r.output;
   r = icebond::testing::runCli(base + " --out " + (dir / "b").string());
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(slurp(dir / "a" / "timeseries.csv"), slurp(dir / "b" / "timeseries.csv"));
-  EXPECT_EQ(slurp(dir / "a" / "broken_bonds.csv"), slurp(dir / "b" / "broken_bonds.csv"));
+  EXPECT_EQ(fileText(dir / "a" / "timeseries.csv"), fileText(dir / "b" / "timeseries.csv"));
+  EXPECT_EQ(fileText(dir / "a" / "broken_bonds.csv"), fileText(dir / "b" / "broken_bonds.csv"));
   // the hull starts at the equilibrium the scene reports, and the ice has reached it
   const double x0 = iniValue(dir / "a" / "summary.ini", "hull_start_surge");
   EXPECT_GT(x0, 5.0);
@@ -103,8 +98,8 @@ TEST(SparIceSteadyState, ARunFromAnOffsetIsRepeatableAndResumesBitwise) {
   ASSERT_EQ(r.code, 0) << r.output;
   r = icebond::testing::runCli("resume " + (dir / "c").string() + " -q --duration 0.16");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(slurp(dir / "a" / "timeseries.csv"), slurp(dir / "c" / "timeseries.csv"));
-  EXPECT_EQ(slurp(dir / "a" / "broken_bonds.csv"), slurp(dir / "c" / "broken_bonds.csv"));
+  EXPECT_EQ(fileText(dir / "a" / "timeseries.csv"), fileText(dir / "c" / "timeseries.csv"));
+  EXPECT_EQ(fileText(dir / "a" / "broken_bonds.csv"), fileText(dir / "c" / "broken_bonds.csv"));
   fs::remove_all(dir);
 }
 
