@@ -380,7 +380,7 @@ void BondSystem::recordBreak(ParticleSystem& system, std::uint32_t b, double tim
   e.tau = stress.tau;
   m_events.push_back(e);
   m_bonds.status[b] = BondStatus::Broken;
-  system.exclusions().remove(i, j);  // contact takes the pair over at the next neighbour build
+  system.releasePair(i, j);  // contact takes the pair over (flushReleasedPairs)
   ++m_brokenCount;
   m_chunksDirty = true;
 }
@@ -391,6 +391,7 @@ void BondSystem::breakBond(ParticleSystem& system, std::size_t b, double time) {
   const bool flagged = m_bonds.status[b] == BondStatus::Flagged;
   if (flagged && m_flagged > 0) --m_flagged;
   recordBreak(system, std::uint32_t(b), time, flagged);
+  system.flushReleasedPairs();
   std::size_t w = 0;  // drop from the active list (kept ascending)
   for (std::size_t a = 0; a < m_active.size(); ++a)
     if (m_active[a] != b) m_active[w++] = m_active[a];
@@ -411,6 +412,7 @@ void BondSystem::commit(ParticleSystem& system, double time) {
   m_active.resize(w);
   m_flagged = 0;
   m_chunksDirty = true;
+  system.flushReleasedPairs();
 }
 
 void BondSystem::intactBondsPerParticle(std::size_t particleCount, std::vector<double>& out) const {

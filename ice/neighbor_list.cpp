@@ -191,13 +191,63 @@ void NeighborList::build(const std::vector<Eigen::Vector3d>& position, const std
   }
 }
 
+void NeighborList::insertPairs(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
+                               std::uint64_t exclusionVersion) {
+  const std::size_t rows = rowCount();
+  const std::size_t oldCount = m_partner.size();
+  // the pairs not yet listed (a row's partners are sorted: binary search)
+  std::size_t added = 0;
+  for (const auto& [i, j] : pairs) {
+    if (i >= j || j >= rows) throw std::logic_error("insertPairs: pair (" + std::to_string(i) + ", " +
+                                                    std::to_string(j) + ") is not a pair i < j of the list's rows");
+    const auto begin = m_partner.begin() + m_rowStart[i], end = m_partner.begin() + m_rowStart[i + 1];
+    if (!std::binary_search(begin, end, j)) ++added;
+  }
+  m_previousPair.resize(oldCount + added);
+  m_exclusionVersion = exclusionVersion;
+  ++m_changeCount;
+  if (added == 0) {
+    std::iota(m_previousPair.begin(), m_previousPair.end(), std::int64_t(0));
+    return;
+  }
+  m_partner.resize(oldCount + added);
+  m_pairFirst.resize(oldCount + added);
+  // merge from the back: each row's old partners and its inserted ones, both ascending; the rows
+  // before the first inserted pair's do not move
+  std::size_t write = oldCount + added;  // one past the next slot written
+  std::size_t q = pairs.size();           // inserted pairs not yet placed: [0, q)
+  for (std::size_t r = rows; r-- > 0 && write > m_rowStart[r + 1];) {
+    const std::uint32_t oldBegin = m_rowStart[r];
+    std::size_t read = m_rowStart[r + 1];  // one past the next old pair of the row
+    m_rowStart[r + 1] = std::uint32_t(write);
+    while (read > oldBegin || (q > 0 && pairs[q - 1].first == r)) {
+      const bool takeInserted = q > 0 && pairs[q - 1].first == r &&
+                                (read == oldBegin || pairs[q - 1].second > m_partner[read - 1]);
+      --write;
+      if (takeInserted) {
+        m_partner[write] = pairs[q - 1].second;
+        m_pairFirst[write] = std::uint32_t(r);
+        m_previousPair[write] = -1;
+        --q;
+      } else {
+        if (q > 0 && pairs[q - 1].first == r && pairs[q - 1].second == m_partner[read - 1]) --q;  // already listed
+        --read;
+        m_partner[write] = m_partner[read];
+        m_pairFirst[write] = std::uint32_t(r);
+        m_previousPair[write] = std::int64_t(read);
+      }
+    }
+  }
+  for (std::size_t k = 0; k < write; ++k) m_previousPair[k] = std::int64_t(k);
+}
+
 void NeighborList::remap(const std::vector<std::uint32_t>& oldToNew, std::size_t newCount,
-                         std::vector<std::uint32_t>& pairMap) {
+                         std::vector<std::uint32_t>& pairMap, std::uint64_t exclusionVersion) {
   pairMap.clear();
   std::vector<std::uint32_t> rowStart(newCount + 1, 0), partner, first;
   partner.reserve(m_partner.size());
   first.reserve(m_partner.size());
-  const std::size_t oldRows = m_rowStart.empty() ? 0 : m_rowStart.size() - 1;
+  const std::size_t oldRows = rowCount();
   std::size_t row = 0;  // next new row to open
   for (std::size_t i = 0; i < oldRows && i < oldToNew.size(); ++i) {
     const std::uint32_t ni = oldToNew[i];
@@ -216,12 +266,32 @@ void NeighborList::remap(const std::vector<std::uint32_t>& oldToNew, std::size_t
   m_partner.swap(partner);
   m_pairFirst.swap(first);
   m_previousPair.assign(m_partner.size(), -1);
-  std::vector<Eigen::Vector3d> atBuild;
-  atBuild.reserve(newCount);
+  const bool wholeGrid = m_positionAtBuild.size() == oldToNew.size() && m_cellOf.size() == oldToNew.size();
+  std::size_t kept = 0;
   for (std::size_t i = 0; i < m_positionAtBuild.size() && i < oldToNew.size(); ++i)
-    if (oldToNew[i] != kIndexRemoved) atBuild.push_back(m_positionAtBuild[i]);
-  m_positionAtBuild.swap(atBuild);
-  m_cellStart.clear();  // stale: forEachParticleNear finds nothing until the next build
+    if (oldToNew[i] != kIndexRemoved) m_positionAtBuild[kept++] = m_positionAtBuild[i];
+  m_positionAtBuild.resize(kept);
+  m_exclusionVersion = exclusionVersion;
+  ++m_changeCount;
+  if (!wholeGrid) {  // particles appended since the build: a rebuild is due (the counts differ)
+    m_cellStart.clear();
+    return;
+  }
+  // the cell grid without the removed particles, renumbered; each cell keeps its order
+  const std::size_t cells = m_cellStart.empty() ? 0 : m_cellStart.size() - 1;
+  std::size_t write = 0;
+  for (std::size_t c = 0; c < cells; ++c) {
+    const std::uint32_t begin = m_cellStart[c], end = m_cellStart[c + 1];
+    m_cellStart[c] = std::uint32_t(write);
+    for (std::uint32_t k = begin; k < end; ++k)
+      if (oldToNew[m_cellParticle[k]] != kIndexRemoved) m_cellParticle[write++] = oldToNew[m_cellParticle[k]];
+  }
+  if (cells > 0) m_cellStart[cells] = std::uint32_t(write);
+  m_cellParticle.resize(write);
+  kept = 0;
+  for (std::size_t i = 0; i < m_cellOf.size(); ++i)
+    if (oldToNew[i] != kIndexRemoved) m_cellOf[kept++] = m_cellOf[i];
+  m_cellOf.resize(kept);
 }
 
 void NeighborList::saveState(StateWriter& out) const {

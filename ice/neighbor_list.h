@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "common/state_stream.h"
@@ -20,7 +21,7 @@ class NeighborList {
   double skin() const { return m_skin; }
 
   // True when a particle moved more than skin/2 since the last build, or the particle count or
-  // the exclusion set changed.
+  // the exclusion set changed (a change the list has taken in, insertPairs, excepted).
   bool needsRebuild(const std::vector<Eigen::Vector3d>& position, const PeriodicBox& box,
                     const PairExclusions& exclusions) const;
 
@@ -39,11 +40,27 @@ class NeighborList {
   const std::vector<std::uint32_t>& pairFirst() const { return m_pairFirst; }
 
   std::uint64_t buildCount() const { return m_buildCount; }
+  // Changes with every build, insertPairs and remap: what a cache of the pair list (thread chunks)
+  // keys on. Not part of the state (a loaded list counts from zero; caches start empty).
+  std::uint64_t changeCount() const { return m_changeCount; }
+  // Rows of the list: the particle count at the last build or remap.
+  std::size_t rowCount() const { return m_rowStart.empty() ? 0 : m_rowStart.size() - 1; }
 
-  // Particle indices changed (IndexMap: old -> new; order kept): the pair
-  // list keeps the pairs of surviving particles, renumbered, and pairMap[k] is the old index of new
-  // pair k (for carrying contact history). The cell grid is stale afterwards: rebuild before use.
-  void remap(const std::vector<std::uint32_t>& oldToNew, std::size_t newCount, std::vector<std::uint32_t>& pairMap);
+  // Adds pairs (i < j, sorted, unique; a pair already listed is skipped) to the current list
+  // without a rebuild: the pairs that a broken bond hands to contact. Every listed pair keeps its
+  // place in its row's ascending order, so the touching pairs are visited in the order a rebuild
+  // would give them. previousPairIndex() then maps each pair to its index before the insertion
+  // (-1: inserted). exclusionVersion is the exclusion set's version that the list now matches.
+  void insertPairs(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, std::uint64_t exclusionVersion);
+  // The exclusion set's version the list was built for (or has caught up with).
+  std::uint64_t exclusionVersion() const { return m_exclusionVersion; }
+
+  // Particle indices changed (IndexMap: old -> new; order kept): the pair list keeps the pairs of
+  // surviving particles, renumbered, and pairMap[k] is the old index of new pair k (for carrying
+  // contact history). The cell grid and the positions at the build keep the survivors, renumbered,
+  // so the list stays valid (a removal costs no rebuild). exclusionVersion as in insertPairs.
+  void remap(const std::vector<std::uint32_t>& oldToNew, std::size_t newCount, std::vector<std::uint32_t>& pairMap,
+             std::uint64_t exclusionVersion);
   // Everything a later step depends on: the pair list, the positions at the last build (rebuild
   // trigger), the cell grid (body-contact candidates and their order) and the counters.
   void saveState(StateWriter& out) const;
@@ -97,6 +114,7 @@ class NeighborList {
   std::vector<Eigen::Vector3d> m_positionAtBuild;
   std::uint64_t m_exclusionVersion = ~0ull;
   std::uint64_t m_buildCount = 0;
+  std::uint64_t m_changeCount = 0;
 };
 
 }  // namespace icebond::ice

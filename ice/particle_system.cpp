@@ -92,6 +92,11 @@ void ParticleSystem::prepare() {
 
 void ParticleSystem::rebuildNeighbors() {
   m_neighbors.build(m_store.position, m_store.radius, m_config.periodic, m_exclusions);
+  m_released.clear();  // the build has them
+  carryContactHistory();
+}
+
+void ParticleSystem::carryContactHistory() {
   const std::size_t np = m_neighbors.pairCount();
   const auto& prev = m_neighbors.previousPairIndex();
   m_springScratch.resize(np);
@@ -241,9 +246,34 @@ std::size_t ParticleSystem::contactRows(std::uint32_t rowBegin, std::uint32_t ro
   return active;
 }
 
+void ParticleSystem::releasePair(std::uint32_t i, std::uint32_t j) {
+  // the list can take the pair in only if it matched the exclusions before, up to the pairs already
+  // pending (each removal is one version); else a rebuild is due and takes them all
+  const bool listCurrent = m_neighbors.exclusionVersion() + m_released.size() == m_exclusions.version();
+  m_exclusions.remove(i, j);
+  if (listCurrent)
+    m_released.emplace_back(std::min(i, j), std::max(i, j));
+  else
+    m_released.clear();
+}
+
+void ParticleSystem::flushReleasedPairs() {
+  if (m_released.empty()) return;
+  const bool listUsable = !m_forceRebuild && m_neighbors.rowCount() == m_store.size() &&
+                          m_neighbors.exclusionVersion() + m_released.size() == m_exclusions.version();
+  if (listUsable) {
+    std::sort(m_released.begin(), m_released.end());
+    m_released.erase(std::unique(m_released.begin(), m_released.end()), m_released.end());
+    m_neighbors.insertPairs(m_released, m_exclusions.version());
+    carryContactHistory();
+  }
+  m_released.clear();
+}
+
 void ParticleSystem::computeForces(double dt) {
   if (!m_prepared) prepare();
   if (m_exclusions.particleCount() != m_store.size()) m_exclusions.resize(m_store.size());
+  flushReleasedPairs();
   if (m_forceRebuild || m_neighbors.needsRebuild(m_store.position, m_config.periodic, m_exclusions)) {
     rebuildNeighbors();
     m_forceRebuild = false;
@@ -255,7 +285,7 @@ void ParticleSystem::computeForces(double dt) {
   if (threads <= 1) {
     m_activeContacts = contactRows(0, n, m_store.force.data(), m_store.torque.data(), 0, dt);
   } else {
-    if (m_chunks.chunkCount() != threads || m_chunksForBuild != m_neighbors.buildCount()) {
+    if (m_chunks.chunkCount() != threads || m_chunksForBuild != m_neighbors.changeCount()) {
       const auto& rowStart = m_neighbors.rowStart();
       const auto& partner = m_neighbors.partner();
       m_chunks.partition(
@@ -264,7 +294,7 @@ void ParticleSystem::computeForces(double dt) {
             mark(row);
             for (std::uint32_t k = rowStart[row]; k < rowStart[row + 1]; ++k) mark(partner[k]);
           });
-      m_chunksForBuild = m_neighbors.buildCount();
+      m_chunksForBuild = m_neighbors.changeCount();
     }
     m_activeContacts = m_chunks.run(
         m_store.force, m_store.torque,
@@ -488,20 +518,24 @@ std::size_t ParticleSystem::removeParticles(const std::vector<std::uint8_t>& rem
     if (!remove[i]) m_indexMap[i] = next++;
   const std::size_t removed = n - next;
   if (removed == 0) return 0;
+  flushReleasedPairs();
   m_store.compact(m_indexMap, next);
+  const bool listCurrent = m_neighbors.exclusionVersion() == m_exclusions.version();
   m_exclusions.remap(m_indexMap, next);
-  m_neighbors.remap(m_indexMap, next, m_pairMap);
+  m_neighbors.remap(m_indexMap, next, m_pairMap,
+                    listCurrent ? m_exclusions.version() : m_neighbors.exclusionVersion());
   m_springScratch.resize(m_pairMap.size());
   for (std::size_t k = 0; k < m_pairMap.size(); ++k) m_springScratch[k] = m_pairSpring[m_pairMap[k]];
   m_pairSpring.swap(m_springScratch);
   m_chunksForBuild = ~0ull;
-  m_forceRebuild = true;  // the cell grid still holds the old indices
   for (auto& model : m_interactions) model->remapParticles(m_indexMap, next);
   for (auto& listener : m_remapListeners) listener(m_indexMap, next);
   return removed;
 }
 
 void ParticleSystem::saveState(StateWriter& out) const {
+  // released pairs are flushed by whoever releases them (BondSystem) before a step ends
+  if (!m_released.empty()) throw std::logic_error("ParticleSystem::saveState: released pairs not flushed");
   out.tag("particle-system");
   m_store.saveState(out);
   m_exclusions.saveState(out);

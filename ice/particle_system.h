@@ -70,12 +70,20 @@ class ParticleSystem {
   void commit(double time);
   // Forces a neighbour-list rebuild at the next computeForces().
   void requestNeighborRebuild() { m_forceRebuild = true; }
+  // Hands the excluded pair (i, j) back to contact (a bond broke): the exclusion goes, and the pair
+  // joins the current neighbour list at flushReleasedPairs() instead of costing a rebuild (in a
+  // breaking sheet, breaks came every few dozen steps and each rebuild cost about two steps).
+  void releasePair(std::uint32_t i, std::uint32_t j);
+  // Inserts the released pairs into the neighbour list (no-op when none are pending, or when a
+  // rebuild is due anyway). BondSystem calls it after its breaks; computeForces() also does.
+  void flushReleasedPairs();
 
   // Removes the particles with remove[i] != 0 (between steps: commit() is the place). The store is
   // compacted (survivors keep their order) and everything indexed by particle is renumbered through
   // one old -> new table: contact exclusions, the pair list and its contact history, every
   // interaction (remapParticles) and every listener. Returns the number removed.
   std::size_t removeParticles(const std::vector<std::uint8_t>& remove);
+  // The neighbour list stays valid through a removal (no rebuild).
   // Called with the old -> new table after every removal (IceWorld's body-contact history).
   void addRemapListener(std::function<void(const IndexMap&, std::size_t)> listener) {
     m_remapListeners.push_back(std::move(listener));
@@ -112,6 +120,8 @@ class ParticleSystem {
  private:
   void prepare();  // pair-material table, skin, exclusions sizing
   void rebuildNeighbors();
+  // carries each pair's tangential spring to its index in the changed list (previousPairIndex)
+  void carryContactHistory();
 
   ParticleSystemConfig m_config;
   ParticleStore m_store;
@@ -132,13 +142,14 @@ class ParticleSystem {
   std::vector<Eigen::Vector3d> m_pairSpring;   // tangential spring [m]
   std::vector<Eigen::Vector3d> m_springScratch;
   ChunkedForceSum m_chunks;  // several threads: row chunks and their partial sums
-  std::uint64_t m_chunksForBuild = ~0ull;  // neighbour build the chunks were cut for
+  std::uint64_t m_chunksForBuild = ~0ull;  // neighbour-list changeCount the chunks were cut for
   std::size_t m_activeContacts = 0;
   bool m_forceRebuild = false;
   std::vector<std::shared_ptr<ParticleInteraction>> m_interactions;
   std::vector<std::function<void(const IndexMap&, std::size_t)>> m_remapListeners;
   IndexMap m_indexMap;                    // scratch of removeParticles
   std::vector<std::uint32_t> m_pairMap;   // scratch: new pair -> old pair
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> m_released;  // pairs released since the last flush (i < j)
 };
 
 }  // namespace icebond::ice

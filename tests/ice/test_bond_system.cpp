@@ -291,3 +291,55 @@ TEST(BondSystem, PieceIdsAreTheConnectedComponentsOfTheIntactBonds) {
   EXPECT_GT(components, 10) << "the cuts made several pieces";
   EXPECT_LT(components, int(n)) << "and some bonds are left";
 }
+
+// Breaks and removals keep the neighbour list (ParticleSystem::releasePair, NeighborList::remap):
+// a breaking, shrinking sheet gives bit for bit the state of the same run with a rebuild before
+// every step, with far fewer builds. The Verlet argument: a kept list holds every pair that can
+// touch, a broken bond's pair is added at once, and a row's pairs stay in ascending order, so the
+// touching pairs are summed in the order a rebuild gives.
+TEST(BondSystem, BreaksAndRemovalsNeedNoNeighbourRebuildAndChangeNoBit) {
+  const OneThread oneThread;
+  struct Result {
+    std::uint64_t hash;
+    std::size_t broken, builds, particles, contacts;
+  };
+  auto run = [](bool rebuildEveryStep) {
+    ParticleSystemConfig cfg;
+    cfg.water.enabled = true;
+    ParticleSystem ps(cfg);
+    auto bonds = std::make_shared<BondSystem>();
+    IceSheetSpec spec;
+    spec.perRow = 16;
+    spec.rows = 10;
+    spec.bond.tensileStrength = 0.05e6;  // weak: bonds break under the kicks below
+    spec.bond.dampingRatio = 0.1;
+    buildIceSheet(ps, *bonds, spec);
+    ps.addInteraction(bonds);
+    for (std::size_t i = 0; i < ps.store().size(); i += 13) ps.store().velocity[i] = Eigen::Vector3d(0.3, 0, -2.0);
+    std::size_t maxContacts = 0;
+    for (int s = 0; s < 400; ++s) {
+      if (rebuildEveryStep) ps.requestNeighborRebuild();
+      ps.computeForces(5e-5);
+      maxContacts = std::max(maxContacts, ps.activeContactCount());
+      ps.integrate(5e-5);
+      ps.commit((s + 1) * 5e-5);
+      if (s % 100 == 50) {  // remove a scatter of particles, as the feed's removal line does
+        std::vector<std::uint8_t> remove(ps.store().size(), 0);
+        for (std::size_t i = std::size_t(s) % 11; i < remove.size(); i += 29) remove[i] = 1;
+        ps.removeParticles(remove);
+      }
+    }
+    return Result{ps.stateHash(), bonds->brokenCount(), std::size_t(ps.neighbors().buildCount()), ps.store().size(),
+                  maxContacts};
+  };
+  const Result kept = run(false), rebuilt = run(true);
+  std::printf("%zu bonds broke, %zu particles left, up to %zu contacts; neighbour builds %zu (kept) vs %zu\n",
+              kept.broken, kept.particles, kept.contacts, kept.builds, rebuilt.builds);
+  ASSERT_GT(kept.broken, 20u) << "the case must break bonds";
+  ASSERT_GT(kept.contacts, 0u) << "broken pairs must come into contact";
+  EXPECT_EQ(kept.hash, rebuilt.hash);
+  EXPECT_EQ(kept.broken, rebuilt.broken);
+  EXPECT_EQ(kept.particles, rebuilt.particles);
+  EXPECT_EQ(rebuilt.builds, 400u);
+  EXPECT_LT(kept.builds, kept.broken / 4) << "a break must not cost a rebuild";
+}
