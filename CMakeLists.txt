@@ -77,24 +77,37 @@ set_target_properties(icebond_btx PROPERTIES EXPORT_NAME bullet_ext)
 add_library(IceBond::bullet_ext ALIAS icebond_btx)
 set_target_properties(icebond_options PROPERTIES EXPORT_NAME options)
 
+# The floater model and running-and-recording are installed libraries like the ones above; so is the
+# bond calibration (the four-point beam test and the search on it). Built-in scenes use them as a
+# user's scene would (docs/api.md, "How the code is laid out").
+icebond_add_library(icebond_runtime runtime icebond_btx icebond_mooring)
+icebond_add_library(icebond_floater floater icebond_runtime icebond_btx icebond_mooring icebond_hydro)
+icebond_add_library(icebond_calibration calibration icebond_runtime icebond_btx)
+foreach(_part runtime floater calibration)
+  set_target_properties(icebond_${_part} PROPERTIES EXPORT_NAME ${_part})
+  add_library(IceBond::${_part} ALIAS icebond_${_part})
+endforeach()
+# the shipped floater definitions (floaters/), found here unless ICEBOND_FLOATER_DIR is set at run time
+target_compile_definitions(icebond_floater PRIVATE ICEBOND_FLOATER_DIR="${PROJECT_SOURCE_DIR}/floaters")
+
 # Scenes register themselves from static objects, so they are an OBJECT library linked whole.
 file(GLOB ICEBOND_SCENE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.cpp)
-list(FILTER ICEBOND_SCENE_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(icebond_scenes OBJECT ${ICEBOND_SCENE_SOURCES})
-target_link_libraries(icebond_scenes PUBLIC icebond_btx icebond_mooring Boost::program_options)
-# the shipped floater definitions (floaters/), found here unless ICEBOND_FLOATER_DIR is set at run time
-target_compile_definitions(icebond_scenes PRIVATE ICEBOND_FLOATER_DIR="${PROJECT_SOURCE_DIR}/floaters")
+target_link_libraries(icebond_scenes PUBLIC icebond_floater icebond_calibration icebond_runtime Boost::program_options)
 
-add_executable(icebond scenes/main.cpp)
+# The command line: main and the commands (calibrate, floater, stats), over every scene.
+file(GLOB ICEBOND_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
+add_executable(icebond ${ICEBOND_CLI_SOURCES})
 target_link_libraries(icebond PRIVATE icebond_scenes)
 
 # --- install: the CLI, the shipped floaters, the libraries with their headers and a CMake package --
 # (find_package(IceBond CONFIG REQUIRED); examples/ are projects built against it; docs/api.md)
 install(TARGETS icebond RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY floaters/ DESTINATION ${CMAKE_INSTALL_DATADIR}/icebond/floaters)
-install(TARGETS icebond_options icebond_ice icebond_hydro icebond_mooring icebond_btx EXPORT IceBondTargets
+install(TARGETS icebond_options icebond_ice icebond_hydro icebond_mooring icebond_btx icebond_runtime icebond_floater
+                icebond_calibration EXPORT IceBondTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(_dir common ice hydro mooring bullet_ext)
+foreach(_dir common ice hydro mooring bullet_ext runtime floater calibration)
   install(DIRECTORY ${_dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/icebond/${_dir} FILES_MATCHING PATTERN "*.h")
 endforeach()
 install(EXPORT IceBondTargets NAMESPACE IceBond:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/IceBond)

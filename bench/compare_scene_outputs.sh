@@ -15,6 +15,7 @@ if (($# < 2)); then
 fi
 a="$1" b="$2"
 work="${3:-$(mktemp -d /tmp/icebond-compare.XXXXXX)}"
+mkdir -p "$work/a" "$work/b"
 for bin in "$a" "$b"; do
   [ -x "$bin" ] || { echo "compare_scene_outputs.sh: no executable at $bin" >&2; exit 2; }
 done
@@ -26,7 +27,7 @@ cases=(
   "spar-ice|--set duration=0.08 --set domain-width=30 --set upstream-length=8 --set output-interval=0.01 --vtk-every 4"
   "spar-ice-offset|--set duration=0.05 --set domain-width=30 --set upstream-length=8 --set initial-offset=mean-load --set offset-ice-Fx=1e6"
   "four-point-bending|--set max-travel=0.004 --set pin-speed=0.05 --vtk-every 50"
-  "free-decay|--set duration=20"
+  "free-decay|--set duration=80"
   "granular-bed|--set particles=3000 --set duration=0.02 --vtk-every 5"
   "impact|"
   "impact-plane|--set mode=sphere-plane"

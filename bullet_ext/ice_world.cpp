@@ -11,7 +11,7 @@
 #include "bullet_ext/shape_contact.h"
 #include "ice/chunked_force_sum.h"
 #include "ice/surface_contact_batch.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::btx {
 

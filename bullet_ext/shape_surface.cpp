@@ -12,7 +12,7 @@
 
 #include "bullet_ext/bullet_eigen.h"
 #include "bullet_ext/cone_frustum_shape.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::btx {
 namespace {

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "hydro/quadrature.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::hydro {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::hydro {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "hydro/quadrature.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::hydro {
 

@@ -1,6 +1,6 @@
 #include "hydro/hydrostatics.h"
 
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::hydro {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::hydro {
 

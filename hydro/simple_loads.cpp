@@ -1,6 +1,6 @@
 #include "hydro/simple_loads.h"
 
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::hydro {
 

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "common/decimal.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::hydro {
 namespace {

@@ -8,7 +8,7 @@
 #include <map>
 #include <sstream>
 
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::hydro {
 

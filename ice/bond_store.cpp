@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::ice {
 

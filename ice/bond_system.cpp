@@ -12,7 +12,7 @@
 
 #include "ice/bond_batch.h"
 #include "ice/particle_system.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::ice {
 

@@ -7,7 +7,7 @@
 
 #include "ice/bond_system.h"
 #include "ice/particle_system.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::ice {
 

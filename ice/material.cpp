@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::ice {
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::ice {
 

@@ -1,6 +1,6 @@
 #include "ice/particle_store.h"
 
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::ice {
 

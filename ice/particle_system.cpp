@@ -8,7 +8,7 @@
 
 #include "ice/chunked_force_sum.h"
 #include "ice/pair_batch.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::ice {
 

@@ -7,7 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::mooring {
 

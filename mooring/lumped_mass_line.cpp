@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "ice/validation.h"
+#include "common/validation.h"
 #include "mooring/catenary.h"
 
 namespace icebond::mooring {

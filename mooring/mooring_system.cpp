@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "ice/validation.h"
+#include "common/validation.h"
 
 namespace icebond::mooring {
 

@@ -13,8 +13,8 @@
 #include "ice/bond_system.h"
 #include "ice/ice_sheet.h"
 #include "ice/lattice_stability.h"
-#include "scenes/scene_common.h"
-#include "scenes/scene_registry.h"
+#include "runtime/scene_common.h"
+#include "runtime/scene_registry.h"
 
 namespace icebond::scenes {
 namespace {

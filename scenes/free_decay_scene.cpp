@@ -14,9 +14,9 @@
 #include "hydro/simple_loads.h"
 #include "hydro/wamit_reader.h"
 #include "mooring/arctic_spar_mooring.h"
-#include "scenes/floater.h"
-#include "scenes/output.h"
-#include "scenes/scene_common.h"
+#include "floater/floater.h"
+#include "runtime/output.h"
+#include "runtime/scene_common.h"
 
 namespace icebond::scenes {
 
@@ -48,7 +48,7 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
   std::unique_ptr<btx::IceWorld> worldPtr;
   btx::HullBody* hullPtr = nullptr;
   if (!s.floaterFile.empty()) {
-    // a floater definition: the same path for every platform (scenes/floater.h)
+    // a floater definition: the same path for every platform (floater/floater.h)
     const FloaterModel model = prepareFloater(readFloaterFile(s.floaterFile));
     model.requireStaticStability("free-decay (a decay about a stable rest)");
     if (log) *log << model.report();

@@ -1,5 +1,5 @@
 #pragma once
-// Scene `free-decay`: the reference Arctic Spar (scenes/arctic_spar.h) released from an offset in one
+// Scene `free-decay`: the reference Arctic Spar (floater/arctic_spar.h) released from an offset in one
 // DOF, its motion recorded and its natural period and damping ratio estimated
 // (hydro/decay_analysis.h), printed next to the paper's Table 2 (Jang & Kim 2021):
 //   icebond run free-decay --set dof=heave --set offset=2 --out DIR
@@ -13,14 +13,14 @@
 
 #include "hydro/decay_analysis.h"
 #include "hydro/radiation_memory.h"
-#include "scenes/arctic_spar.h"
+#include "floater/arctic_spar.h"
 
 namespace icebond::scenes {
 
 using FreeDecayMooring = SparMooring;
 
 struct FreeDecaySetup {
-  // a floater definition file (scenes/floater.h); empty: the built-in design calculation of `spar`
+  // a floater definition file (floater/floater.h); empty: the built-in design calculation of `spar`
   std::string floaterFile;
   ArcticSparInputs spar;
   int dof = 2;                         // 0..5 surge..yaw

@@ -8,8 +8,8 @@
 #include <iostream>
 #include <optional>
 
-#include "scenes/output.h"
-#include "scenes/scene_common.h"
+#include "runtime/output.h"
+#include "runtime/scene_common.h"
 
 namespace icebond::scenes {
 

@@ -10,8 +10,8 @@
 
 #include "bullet_ext/bullet_eigen.h"
 #include "bullet_ext/ice_world.h"
-#include "scenes/output.h"
-#include "scenes/scene_common.h"
+#include "runtime/output.h"
+#include "runtime/scene_common.h"
 
 namespace icebond::scenes {
 

@@ -17,8 +17,8 @@
 #include "hydro/hull_dynamics.h"
 #include "mooring/moordyn_reader.h"
 #include "mooring/mooring_system.h"
-#include "scenes/output.h"
-#include "scenes/scene_common.h"
+#include "runtime/output.h"
+#include "runtime/scene_common.h"
 
 namespace icebond::scenes {
 namespace {

@@ -10,8 +10,8 @@
 
 #include "mooring/arctic_spar_mooring.h"
 #include "mooring/moordyn_reader.h"
-#include "scenes/output.h"
-#include "scenes/scene_common.h"
+#include "runtime/output.h"
+#include "runtime/scene_common.h"
 
 namespace icebond::scenes {
 namespace {

@@ -32,16 +32,16 @@
 #include "ice/ice_sheet.h"
 #include "ice/lattice_stability.h"
 #include "mooring/mooring_system.h"
-#include "scenes/arctic_spar.h"
-#include "scenes/bond_calibration.h"
-#include "scenes/floater.h"
-#include "scenes/bond_output.h"
-#include "scenes/output.h"
-#include "scenes/scene_snapshots.h"
-#include "scenes/scene_common.h"
+#include "floater/arctic_spar.h"
+#include "calibration/bond_calibration.h"
+#include "floater/floater.h"
+#include "runtime/bond_output.h"
+#include "runtime/output.h"
+#include "runtime/scene_snapshots.h"
+#include "runtime/scene_common.h"
 #include "scenes/spar_ice_scene.h"
-#include "scenes/stepped_scene.h"
-#include "scenes/window_statistics.h"
+#include "runtime/stepped_scene.h"
+#include "runtime/window_statistics.h"
 
 namespace icebond::scenes {
 
@@ -421,8 +421,8 @@ void SparIceScene::build(const RunContext& ctx) {
   m_duration = p.getReal("duration");
   m_outputInterval = p.getReal("output-interval");
 
-  // the floater: a definition file (scenes/floater.h), or the built-in design (hull and mooring
-  // designed together, scenes/arctic_spar.h)
+  // the floater: a definition file (floater/floater.h), or the built-in design (hull and mooring
+  // designed together, floater/arctic_spar.h)
   const std::string mooringKind = p.getText("mooring");
   m_vtkOptions.bondLines = p.getText("vtk-bonds") == "yes";
   m_vtkOptions.stride = int(p.getInteger("vtk-stride"));

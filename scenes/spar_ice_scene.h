@@ -1,7 +1,7 @@
 #pragma once
 // The spar-ice scene's domain sizes (scenes/spar_ice_scene.cpp, docs/ice_feed.md), shared with the
 // spar-ice benchmark and the tests.
-#include "scenes/parameters.h"
+#include "runtime/parameters.h"
 
 namespace icebond::scenes {
 

@@ -8,14 +8,16 @@ set(_lib_ice icebond_ice)
 set(_lib_hydro icebond_hydro)
 set(_lib_mooring icebond_mooring icebond_hydro)
 set(_lib_bullet_ext icebond_btx)
+set(_lib_floater icebond_floater)
+set(_lib_calibration icebond_calibration)
 set(_lib_scenes icebond_scenes)
-foreach(folder common ice hydro mooring bullet_ext scenes)
+foreach(folder common ice hydro mooring bullet_ext floater calibration scenes)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(_tests)
     add_executable(test_${folder} ${_tests})
     target_link_libraries(test_${folder} PRIVATE ${_lib_${folder}} GTest::gtest GTest::gtest_main)
     target_compile_definitions(test_${folder} PRIVATE ICEBOND_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-    if(folder STREQUAL "scenes")
+    if(folder STREQUAL "scenes" OR folder STREQUAL "calibration")  # their tests also run the CLI
       target_compile_definitions(test_${folder} PRIVATE ICEBOND_CLI_PATH="$<TARGET_FILE:icebond>")
       add_dependencies(test_${folder} icebond)
     endif()
@@ -54,8 +56,8 @@ set_tests_properties(snapshots_and_pictures PROPERTIES TIMEOUT 600 LABELS pictur
 # takes no library member whose symbols these objects already define).
 option(ICEBOND_FUZZ_SANITIZED "Build and run the parser fuzz targets under ASan and UBSan" ON)
 if(ICEBOND_FUZZ_SANITIZED AND NOT ICEBOND_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set(_fuzz_parsers hydro/wamit_reader.cpp hydro/triangle_mesh.cpp mooring/moordyn_reader.cpp scenes/floater.cpp
-      scenes/ini_file.cpp scenes/parameters.cpp)
+  set(_fuzz_parsers hydro/wamit_reader.cpp hydro/triangle_mesh.cpp mooring/moordyn_reader.cpp floater/floater.cpp
+      runtime/ini_file.cpp runtime/parameters.cpp)
   list(TRANSFORM _fuzz_parsers PREPEND ${PROJECT_SOURCE_DIR}/)
   add_executable(test_fuzz_sanitized ${CMAKE_CURRENT_SOURCE_DIR}/scenes/test_fuzz_parsers.cpp ${_fuzz_parsers})
   target_compile_options(test_fuzz_sanitized PRIVATE -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer

@@ -309,7 +309,7 @@ RESULT_COLUMNS = [
     "paper_surge_natural_frequency_rad_s", "psd_resolves_surge_natural_frequency",
     "broken_bonds", "active_particles_mean", "fed_particles", "removed_particles", "note",
 ]
-# the quantities and keys of IceBond's window statistics (scenes/window_statistics.h)
+# the quantities and keys of IceBond's window statistics (runtime/window_statistics.h)
 WINDOW_QUANTITIES = ["ice_Fx_N", "ice_Fz_N", "ice_My_Nm", "surge_m", "heave_m", "pitch_deg", "tension_line08_N"]
 WINDOW_KEYS = ["from_s", "to_s", "samples", "mean", "sem", "min", "max", "max_0.1s", "autocorrelation_s", "stationary"]
 RESULT_COLUMNS += ["%s_%s" % (q, k) for q in WINDOW_QUANTITIES for k in WINDOW_KEYS]

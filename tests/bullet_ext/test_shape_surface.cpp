@@ -11,7 +11,7 @@
 
 #include "bullet_ext/hull_body.h"
 #include "bullet_ext/shape_surface.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 
 using namespace icebond;
 using namespace icebond::btx;

@@ -30,7 +30,7 @@
 #include "hydro/hull_profile.h"
 #include "hydro/radiation_memory.h"
 #include "hydro/wamit_reader.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 
 using namespace icebond::hydro;
 namespace fs = std::filesystem;

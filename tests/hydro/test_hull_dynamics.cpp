@@ -12,7 +12,7 @@
 #include "hydro/hull_dynamics.h"
 #include "hydro/hydrostatics.h"
 #include "hydro/simple_loads.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 
 using namespace icebond::hydro;
 

@@ -7,7 +7,7 @@
 
 #include "hydro/hull_profile.h"
 #include "hydro/hydrostatics.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 
 using namespace icebond::hydro;
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "hydro/morison_drag.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 
 using namespace icebond::hydro;
 

@@ -11,7 +11,7 @@
 #include "ice/bond_failure.h"
 #include "ice/bond_system.h"
 #include "ice/parallel_bond.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 #include "ice/particle_system.h"
 
 using namespace icebond::ice;

@@ -10,7 +10,7 @@
 #include "ice/bond_system.h"
 #include "ice/ice_sheet.h"
 #include "ice/particle_system.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 
 using namespace icebond::ice;
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "ice/validation.h"
+#include "common/validation.h"
 #include "mooring/catenary.h"
 
 using namespace icebond::mooring;

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <string>
 
-#include "ice/validation.h"
+#include "common/validation.h"
 #include "mooring/moordyn_reader.h"
 
 using namespace icebond::mooring;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "ice/validation.h"
+#include "common/validation.h"
 #include "mooring/mooring_system.h"
 
 using namespace icebond::mooring;

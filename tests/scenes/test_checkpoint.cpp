@@ -1,4 +1,4 @@
-// Checkpoint and resume (scenes/stepped_scene.h): a run checkpointed mid-contact while bonds break,
+// Checkpoint and resume (runtime/stepped_scene.h): a run checkpointed mid-contact while bonds break,
 // then resumed, writes byte for byte the outputs of the uninterrupted run; SIGINT leaves a valid,
 // resumable checkpoint and complete CSV rows; damaged checkpoints give a clear error, never a crash.
 #include <gtest/gtest.h>

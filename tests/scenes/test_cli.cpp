@@ -1,7 +1,7 @@
 // The icebond CLI: versions, outputs of a run, and clear errors with a non-zero exit on bad input.
 #include <gtest/gtest.h>
 
-#include "scenes/output.h"
+#include "runtime/output.h"
 #include "tests/test_support.h"
 
 #include <array>

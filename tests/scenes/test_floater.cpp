@@ -1,4 +1,4 @@
-// Floater definition files (scenes/floater.h): the shipped Arctic Spar is the design calculation's
+// Floater definition files (floater/floater.h): the shipped Arctic Spar is the design calculation's
 // output, uses the radiation BEM (model = bem) with keel drag, and its strip-theory copy reproduces the
 // built-in design bit for bit; its BEM heave decay has the frequency-domain damping and its pitch decay the
 // period of its kernel; bad BEM keys are refused by name; profiles of any body of revolution give the
@@ -17,10 +17,10 @@
 
 #include "hydro/radiation_memory.h"
 #include "hydro/triangle_mesh.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 #include "mooring/moordyn_reader.h"
-#include "scenes/arctic_spar.h"
-#include "scenes/floater.h"
+#include "floater/arctic_spar.h"
+#include "floater/floater.h"
 #include "scenes/free_decay_scene.h"
 #include "../test_support.h"
 
@@ -165,7 +165,7 @@ TEST(Floater, ArcticSparFileWithStripTheoryReproducesTheBuiltInDesignSparIceBitw
 // The shipped default: the radiation BEM of the profile with the lid that removes the irregular frequencies
 // (the same table as the study's floaters/arctic_spar/arctic_spar_bem.1, written by the solver with these
 // settings: 1e-6, the .1 file's digits), 200 frequencies 0.02-4 rad/s, through and beyond the first irregular
-// frequency of the solver without the lid (1.05 rad/s), and the keel drag of scenes/arctic_spar.h.
+// frequency of the solver without the lid (1.05 rad/s), and the keel drag of floater/arctic_spar.h.
 TEST(Floater, ShippedArcticSparUsesTheBemCoefficientsAndKeelDrag) {
   const FloaterModel m = prepareFloater(readFloaterFile(arcticSparFloaterFile()));
   EXPECT_EQ(m.definition.hydrodynamics, FloaterHydrodynamics::Bem);

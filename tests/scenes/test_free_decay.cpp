@@ -14,10 +14,10 @@
 #include <sstream>
 #include <string>
 
-#include "ice/validation.h"
-#include "scenes/arctic_spar.h"
+#include "common/validation.h"
+#include "floater/arctic_spar.h"
 #include "scenes/free_decay_scene.h"
-#include "scenes/output.h"
+#include "runtime/output.h"
 
 namespace fs = std::filesystem;
 using namespace icebond::scenes;

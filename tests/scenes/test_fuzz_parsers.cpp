@@ -20,10 +20,10 @@
 
 #include "hydro/triangle_mesh.h"
 #include "hydro/wamit_reader.h"
-#include "ice/validation.h"
+#include "common/validation.h"
 #include "mooring/moordyn_reader.h"
-#include "scenes/floater.h"
-#include "scenes/parameters.h"
+#include "floater/floater.h"
+#include "runtime/parameters.h"
 
 using namespace icebond;
 namespace fs = std::filesystem;

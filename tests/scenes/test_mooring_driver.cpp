@@ -11,7 +11,7 @@
 
 #include "mooring/moordyn_reader.h"
 #include "mooring/mooring_system.h"
-#include "scenes/output.h"
+#include "runtime/output.h"
 #include "../test_support.h"
 
 using namespace icebond;

@@ -1,0 +1,146 @@
+#include "runtime/scene_registry.h"
+
+#include <algorithm>
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+#include "runtime/scene_common.h"
+
+namespace icebond::scenes {
+
+SceneRegistry& SceneRegistry::instance() {
+  static SceneRegistry registry;
+  return registry;
+}
+
+void SceneRegistry::add(SceneDefinition scene) {
+  if (findScene(scene.name)) throw std::logic_error("scene '" + scene.name + "' registered twice");
+  m_scenes.push_back(std::move(scene));
+  std::sort(m_scenes.begin(), m_scenes.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+}
+
+void SceneRegistry::add(BenchDefinition bench) {
+  if (findBench(bench.name)) throw std::logic_error("benchmark '" + bench.name + "' registered twice");
+  m_benches.push_back(std::move(bench));
+  std::sort(m_benches.begin(), m_benches.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+}
+
+void SceneRegistry::add(CommandDefinition command) {
+  if (findCommand(command.name)) throw std::logic_error("command '" + command.name + "' registered twice");
+  m_commands.push_back(std::move(command));
+}
+
+const CommandDefinition* SceneRegistry::findCommand(const std::string& name) const {
+  for (const auto& c : m_commands)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+const SceneDefinition* SceneRegistry::findScene(const std::string& name) const {
+  for (const auto& s : m_scenes)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+const BenchDefinition* SceneRegistry::findBench(const std::string& name) const {
+  for (const auto& b : m_benches)
+    if (b.name == name) return &b;
+  return nullptr;
+}
+
+std::vector<std::string> SceneRegistry::sceneNames() const {
+  std::vector<std::string> n;
+  for (const auto& s : m_scenes) n.push_back(s.name);
+  return n;
+}
+
+std::vector<std::string> SceneRegistry::benchNames() const {
+  std::vector<std::string> n;
+  for (const auto& b : m_benches) n.push_back(b.name);
+  return n;
+}
+
+namespace {
+// A reused --out directory: the snapshots and the checkpoint of an earlier run would sit beside (or be
+// resumed instead of) the new run's; they are removed, and the log says so.
+void removeStaleOutputs(const std::filesystem::path& dir, std::ostream* log) {
+  if (!std::filesystem::is_directory(dir)) return;
+  int removed = 0;
+  auto numbered = [](const std::string& name, const std::string& ext) {
+    for (const char* stem : {"particles_", "scene_", "hull_", "mooring_", "bonds_", "breaks_"})
+      if (name.rfind(stem, 0) == 0) return ext == ".vtu" || ext == ".vtp" || ext == ".vtm";
+    return false;
+  };
+  for (const auto& folder : {dir, dir / "vtk"}) {
+    if (!std::filesystem::is_directory(folder)) continue;
+    for (const auto& e : std::filesystem::directory_iterator(folder)) {
+      const std::string name = e.path().filename().string();
+      if (numbered(name, e.path().extension().string()) || name == "particles.pvd" || name == "scene.pvd" ||
+          name == "checkpoint.bin") {
+        std::filesystem::remove(e.path());
+        ++removed;
+      }
+    }
+  }
+  if (removed && log)
+    *log << "note: removed " << removed << " snapshot/checkpoint file(s) of an earlier run from " << dir.string() << "\n";
+}
+}  // namespace
+
+namespace {
+// The files by which a folder is known to hold a run, and the other outputs that --overwrite removes with them
+// (snapshots: removeStaleOutputs).
+const char* const kRunMarkers[] = {"scene.ini", "summary.ini", "timeseries.csv", "checkpoint.bin"};
+const char* const kRunOutputs[] = {"scene.ini",           "summary.ini",       "statistics.ini",   "timeseries.csv",
+                                   "broken_bonds.csv",    "checkpoint.bin",    "checkpoint.bin.tmp", "design.txt",
+                                   "catenary_shape.csv",  "stiffness_6x6.csv", "offset_curve.csv", "nodes.csv",
+                                   "arctic_spar_moordyn.dat"};
+
+// A folder that holds a run is not reused silently: its files would be mixed with the new run's (a
+// broken-bond log of another scene beside the new one), or a checkpointed run lost.
+void claimOutputFolder(const std::filesystem::path& dir, bool overwrite, std::ostream* log) {
+  if (!std::filesystem::is_directory(dir)) return;
+  std::string found;
+  for (const char* marker : kRunMarkers)
+    if (std::filesystem::exists(dir / marker)) found += (found.empty() ? "" : ", ") + std::string(marker);
+  if (found.empty()) return;
+  if (!overwrite)
+    throw ParameterError("--out " + dir.string() + " holds a run (" + found + "): continue it with `icebond resume " +
+                         dir.string() + "`, give another --out, or give --overwrite to replace it");
+  int removed = 0;
+  for (const char* name : kRunOutputs) removed += std::filesystem::remove(dir / name) ? 1 : 0;
+  if (log) *log << "note: --overwrite: removed " << removed << " output file(s) of the earlier run in " << dir.string() << "\n";
+}
+}  // namespace
+
+int runScene(const SceneDefinition& scene, Parameters& params, const RunContext& context) {
+  params.validateAll();
+  claimOutputFolder(context.outDir, context.overwrite, context.log);
+  std::filesystem::create_directories(context.outDir);
+  removeStaleOutputs(context.outDir, context.log);
+  params.writeIni(context.outDir / "scene.ini", "IceBond " ICEBOND_VERSION " scene '" + scene.name + "'");
+  {
+    // the run's command-line options (not scene keys: --config does not read them back)
+    std::ofstream ini(context.outDir / "scene.ini", std::ios::app);
+    ini << "\n# command-line options of this run: --vtk-every " << context.vtkEvery << " --threads "
+        << context.threads << " --checkpoint-every " << context.checkpointEvery << "\n";
+  }
+  if (context.vtkEvery > 0 && !scene.writesVtk && context.log)
+    *context.log << "warning: scene '" << scene.name << "' writes no VTK snapshots: --vtk-every " << context.vtkEvery
+                 << " has no effect\n";
+  RunContext named = context;
+  named.sceneName = scene.name;
+  if (scene.makeStepped) return scene.run(named);  // stepped scenes checkpoint on a signal themselves
+  SignalGuard guard;
+  const int code = scene.run(named);
+  if (pendingSignal() != 0) {
+    std::cerr << "icebond: " << (pendingSignal() == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)")
+              << ": the outputs in " << context.outDir.string() << " cover the time simulated so far\n";
+    return 128 + pendingSignal();
+  }
+  return code;
+}
+
+}  // namespace icebond::scenes

@@ -1,0 +1,92 @@
+#pragma once
+// Built-in scenes and benchmarks. Each scene file registers itself with a static SceneRegistrar, so
+// the CLI, the tests and the benchmarks run the same scene code (Box2D's shared-samples habit).
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/parameters.h"
+
+namespace icebond::scenes {
+
+// What a run gets: resolved parameters, output folder, options common to every scene.
+struct RunContext {
+  const Parameters& params;
+  std::filesystem::path outDir;
+  int vtkEvery = 0;     // write particle snapshots every N output samples (0: never)
+  int threads = 0;      // OpenMP threads (0: default)
+  bool quiet = false;   // no progress lines
+  std::ostream* log = nullptr;  // progress and summaries (never null when run by the CLI)
+  double checkpointEvery = 0.0;  // simulated seconds between checkpoints (0: only on SIGINT/SIGTERM)
+  std::string sceneName;         // the scene being run (checkpoints name it)
+  bool stabilityReport = false;  // resume: report the checkpointed state's stability limit and stop
+  bool overwrite = false;        // run: replace the run in outDir (else a folder holding one is refused)
+  // resume: called once the checkpoint has been checked against the run (before any output changes)
+  std::function<void()> onResumeAccepted = nullptr;
+};
+
+class SteppedScene;
+
+struct SceneDefinition {
+  std::string name;
+  std::string summary;
+  std::function<void(Parameters&)> declare;      // declare every parameter with its default
+  std::function<int(const RunContext&)> run;     // returns the process exit code
+  // Scenes written as objects (runtime/stepped_scene.h) can be checkpointed and resumed.
+  std::function<std::unique_ptr<SteppedScene>()> makeStepped = nullptr;
+  bool writesVtk = false;  // honours --vtk-every (others warn that it has no effect)
+};
+
+// A benchmark run by `icebond bench NAME --particles N --steps S [--threads T]`.
+struct BenchArgs {
+  long particles = 30000;
+  long steps = 2000;
+  int threads = 0;
+  std::ostream* log = nullptr;
+};
+struct BenchDefinition {
+  std::string name;
+  std::string summary;
+  std::function<int(const BenchArgs&)> run;  // prints `particle_steps_per_s=<value>` last
+};
+
+// An extra CLI subcommand (`icebond NAME args...`), e.g. calibrate. Gets the arguments after NAME.
+struct CommandDefinition {
+  std::string name;
+  std::string summary;
+  std::function<int(const std::vector<std::string>& args)> run;
+};
+
+class SceneRegistry {
+ public:
+  static SceneRegistry& instance();
+  void add(SceneDefinition scene);
+  void add(BenchDefinition bench);
+  void add(CommandDefinition command);
+  const CommandDefinition* findCommand(const std::string& name) const;
+  const std::vector<CommandDefinition>& commands() const { return m_commands; }
+  const SceneDefinition* findScene(const std::string& name) const;
+  const BenchDefinition* findBench(const std::string& name) const;
+  std::vector<std::string> sceneNames() const;
+  std::vector<std::string> benchNames() const;
+
+ private:
+  std::vector<SceneDefinition> m_scenes;
+  std::vector<BenchDefinition> m_benches;
+  std::vector<CommandDefinition> m_commands;
+};
+
+struct SceneRegistrar {
+  explicit SceneRegistrar(SceneDefinition scene) { SceneRegistry::instance().add(std::move(scene)); }
+  explicit SceneRegistrar(BenchDefinition bench) { SceneRegistry::instance().add(std::move(bench)); }
+  explicit SceneRegistrar(CommandDefinition command) { SceneRegistry::instance().add(std::move(command)); }
+};
+
+// Runs a scene as the CLI does (parameters already set): validates, creates outDir, writes
+// scene.ini, runs. Throws ParameterError on bad input.
+int runScene(const SceneDefinition& scene, Parameters& params, const RunContext& context);
+
+}  // namespace icebond::scenes
