@@ -6,6 +6,7 @@
 #include <csignal>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 
 #include "ice/lattice_stability.h"
@@ -165,6 +166,12 @@ void runSampled(btx::IceWorld& world, double endTime, double sampleInterval, con
 
 void setThreadCount(int threads) {
 #ifdef ICEBOND_HAVE_OPENMP
+  // more threads than the machine has only share its cores, and the loops' barriers then wait on
+  // descheduled threads: say so, but run (the user may know better, e.g. a bench of oversubscription)
+  const int hardware = omp_get_num_procs();
+  if (threads > hardware)
+    std::cerr << "icebond: warning: --threads " << threads << " is more than this machine's " << hardware
+              << " hardware threads; the run will be slower than with --threads " << hardware << "\n";
   if (threads > 0) omp_set_num_threads(threads);
 #else
   (void)threads;

@@ -4,12 +4,14 @@
 #include "runtime/output.h"
 #include "tests/test_support.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 
 namespace fs = std::filesystem;
 
@@ -28,6 +30,19 @@ TEST(Cli, VersionNamesBulletAndDoublePrecision) {
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("IceBond"), std::string::npos);
   EXPECT_NE(r.output.find("double precision"), std::string::npos) << r.output;
+}
+
+// issue 28 item 7: more threads than the hardware has are warned about, and the run still works
+TEST(Cli, MoreThreadsThanTheMachineHasIsWarned) {
+  const fs::path out = tempDir("threads");
+  const std::string many = std::to_string(2 * std::max(1u, std::thread::hardware_concurrency()));
+  const CliResult r = cli("run impact -q --threads " + many + " --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: --threads " + many + " is more than this machine's"), std::string::npos) << r.output;
+  const CliResult ok = cli("run impact -q --threads 1 --overwrite --out " + out.string());
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  EXPECT_EQ(ok.output.find("warning: --threads"), std::string::npos) << ok.output;
+  fs::remove_all(out);
 }
 
 TEST(Cli, HelpOnEverySubcommand) {
