@@ -57,6 +57,22 @@ std::shared_ptr<BondSystem> bondedPair(ParticleSystem& ps, double r) {
   return bonds;
 }
 
+// A floating sheet of weak, damped bonds (sigma_c = 0.05 MPa) with every kickEvery-th particle given
+// `kick`: bonds break under the kicks.
+std::shared_ptr<BondSystem> weakKickedSheet(ParticleSystem& ps, int perRow, int rows, std::size_t kickEvery,
+                                            const Eigen::Vector3d& kick) {
+  auto bonds = std::make_shared<BondSystem>();
+  IceSheetSpec spec;
+  spec.perRow = perRow;
+  spec.rows = rows;
+  spec.bond.tensileStrength = 0.05e6;
+  spec.bond.dampingRatio = 0.1;
+  buildIceSheet(ps, *bonds, spec);
+  ps.addInteraction(bonds);
+  for (std::size_t i = 0; i < ps.store().size(); i += kickEvery) ps.store().velocity[i] = kick;
+  return bonds;
+}
+
 }  // namespace
 
 TEST(BondSystem, StiffnessThroughTheParticleSystemEqualsKnA) {
@@ -209,15 +225,7 @@ TEST(BondSystem, RepeatableForAThreadCountAndRoundOffAcrossThreadCounts) {
     ParticleSystemConfig cfg;
     cfg.water.enabled = true;
     ParticleSystem ps(cfg);
-    auto bonds = std::make_shared<BondSystem>();
-    IceSheetSpec spec;
-    spec.perRow = 40;
-    spec.rows = 24;
-    spec.bond.tensileStrength = 0.05e6;  // weak: some bonds break under the initial imbalance
-    spec.bond.dampingRatio = 0.1;
-    buildIceSheet(ps, *bonds, spec);
-    ps.addInteraction(bonds);
-    for (std::size_t i = 0; i < ps.store().size(); i += 97) ps.store().velocity[i] = Eigen::Vector3d(0, 0, -2.0);
+    const auto bonds = weakKickedSheet(ps, 40, 24, 97, Eigen::Vector3d(0, 0, -2.0));
     const std::size_t made = bonds->intactCount();
     for (int s = 0; s < 150; ++s) {
       ps.computeForces(5e-5);
@@ -307,15 +315,7 @@ TEST(BondSystem, BreaksAndRemovalsNeedNoNeighbourRebuildAndChangeNoBit) {
     ParticleSystemConfig cfg;
     cfg.water.enabled = true;
     ParticleSystem ps(cfg);
-    auto bonds = std::make_shared<BondSystem>();
-    IceSheetSpec spec;
-    spec.perRow = 16;
-    spec.rows = 10;
-    spec.bond.tensileStrength = 0.05e6;  // weak: bonds break under the kicks below
-    spec.bond.dampingRatio = 0.1;
-    buildIceSheet(ps, *bonds, spec);
-    ps.addInteraction(bonds);
-    for (std::size_t i = 0; i < ps.store().size(); i += 13) ps.store().velocity[i] = Eigen::Vector3d(0.3, 0, -2.0);
+    const auto bonds = weakKickedSheet(ps, 16, 10, 13, Eigen::Vector3d(0.3, 0, -2.0));
     std::size_t maxContacts = 0;
     for (int s = 0; s < 400; ++s) {
       if (rebuildEveryStep) ps.requestNeighborRebuild();
