@@ -75,13 +75,24 @@ ImpactResult runImpact(const ImpactSetup& s, const std::string& csvPath, int vtk
   if (vtkEvery > 0) vtk.emplace(vtkDir);
   double prevOverlap = 0, vn = 0, vt = 0, t0 = -1, t1 = -1;
   measure(prevOverlap, vn, vt);
+  // runaway guard: the approach and the contact in a bounded number of steps; the message names the
+  // keys behind the larger part (a soft modulus makes the contact, not the approach, long)
   const double limit = 20.0 * r.hertzContactDuration + 4 * gap / s.approachSpeed;
-  // runaway guard: the approach and the contact in a bounded number of steps
   constexpr double kMaxSteps = 2e7;
   if (limit / s.timeStep > kMaxSteps) {
+    const double approachSteps = 4 * gap / s.approachSpeed / s.timeStep;
+    const double contactSteps = 20.0 * r.hertzContactDuration / s.timeStep;
     std::ostringstream m;
-    m << "impact: the gap (" << gap << " m) at 'speed' = " << s.approachSpeed << " m/s and 'dt' = " << s.timeStep
-      << " s would take " << limit / s.timeStep << " steps; allowed at most " << kMaxSteps << ": raise speed or dt";
+    m << "impact: the run would take " << limit / s.timeStep << " steps at 'dt' = " << s.timeStep
+      << " s; allowed at most " << kMaxSteps << ": ";
+    if (contactSteps >= approachSteps) {
+      m << "the Hertz contact lasts " << r.hertzContactDuration << " s (20 of them are simulated) with 'ice-youngs-modulus' = "
+        << s.sphere.youngsModulus << " Pa";
+      if (s.sphereOnPlane) m << " and 'plane-youngs-modulus' = " << s.plane.youngsModulus << " Pa";
+      m << ": raise the modulus or dt";
+    } else {
+      m << "the gap (" << gap << " m) at 'speed' = " << s.approachSpeed << " m/s: raise speed or dt";
+    }
     throw ParameterError(m.str());
   }
   // dt against the contact it resolves: about 50 steps per Hertz contact (the advice), refused below 10

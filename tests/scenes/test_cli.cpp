@@ -97,7 +97,10 @@ TEST(Cli, BadInputGivesClearErrorAndNonZeroExit) {
       {"run free-decay --out " + out.string() + " --set duration=0.001", "the run would take no step"},
       // dt far above the scene's advice, and a run that would never end
       {"run impact --out " + out.string() + " --set dt=5e-3", "'dt' = 0.005 s is too large for this contact"},
-      {"run impact --out " + out.string() + " --set speed=1e-9", "allowed at most 2e+07: raise speed or dt"},
+      {"run impact --out " + out.string() + " --set speed=1e-9", "at 'speed' = 1e-09 m/s: raise speed or dt"},
+      // a derived quantity out of range names the key the user set (issue 28 item 9): a soft modulus
+      // makes the Hertz contact, not the approach, too long
+      {"run impact --out " + out.string() + " --set ice-youngs-modulus=1", "with 'ice-youngs-modulus' = 1 Pa: raise the modulus or dt"},
       // a message in the user's words: the CLI key, not the struct field (was 'fairleadZ [m]')
       {"run mooring-static --out " + out.string() + " --set fairlead-z=-400", "parameter 'fairlead-z' = -400"},
       // free-decay dt against the model's shortest natural period (OC3-Hywind's yaw, 8.2 s)
