@@ -101,6 +101,9 @@ TEST(Cli, BadInputGivesClearErrorAndNonZeroExit) {
       // a derived quantity out of range names the key the user set (issue 28 item 9): a soft modulus
       // makes the Hertz contact, not the approach, too long
       {"run impact --out " + out.string() + " --set ice-youngs-modulus=1", "with 'ice-youngs-modulus' = 1 Pa: raise the modulus or dt"},
+      // a restitution at which the contact would not end is refused up front (issue 28 item 10)
+      {"run impact --out " + out.string() + " --set ice-restitution=1e-6", "'ice-restitution' = 1e-6 - is out of range: allowed [0.002, 1]"},
+      {"run spar-ice --out " + out.string() + " --set ice-restitution=0.001", "'ice-restitution' = 0.001"},
       // a message in the user's words: the CLI key, not the struct field (was 'fairleadZ [m]')
       {"run mooring-static --out " + out.string() + " --set fairlead-z=-400", "parameter 'fairlead-z' = -400"},
       // free-decay dt against the model's shortest natural period (OC3-Hywind's yaw, 8.2 s)
