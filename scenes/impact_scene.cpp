@@ -165,19 +165,22 @@ int runImpactScene(const RunContext& ctx) {
   const ImpactResult r = runImpact(s, (ctx.outDir / "timeseries.csv").string(), ctx.vtkEvery, ctx.outDir.string());
   SummaryWriter sum(ctx.outDir / "summary.ini", "IceBond impact scene results");
   sum.add("contact_duration_s", r.contactDuration, "measured (overlap > 0)");
-  sum.add("hertz_contact_duration_s", r.hertzContactDuration, "Hertz theory 2.868 (m*^2/(R* Y*^2 v0))^(1/5)");
+  sum.add("hertz_contact_duration_s", r.hertzContactDuration,
+          "Hertz theory of an elastic impact, 2.868 (m*^2/(R* Y*^2 v0))^(1/5): the measured duration equals it at restitution 1 only");
   sum.add("restitution_measured", r.restitution);
   sum.add("restitution_input", s.sphere.restitution);
   sum.add("max_overlap_m", r.maxOverlap);
   sum.add("max_normal_force_N", r.maxNormalForce);
   if (ctx.log)
-    *ctx.log << "impact (" << p.getText("mode") << "): contact " << r.contactDuration << " s (Hertz "
-             << r.hertzContactDuration << " s), restitution " << r.restitution << " (input " << s.sphere.restitution
-             << ")\nwrote " << (ctx.outDir / "timeseries.csv").string() << ", summary.ini, scene.ini\n";
+    // the Hertz duration is the elastic one: a damped contact (e < 1) lasts longer, so say what is compared
+    *ctx.log << "impact (" << p.getText("mode") << "): contact " << r.contactDuration << " s, "
+             << r.contactDuration / r.hertzContactDuration << " x the elastic Hertz duration " << r.hertzContactDuration
+             << " s (equal at restitution 1; the input is " << s.sphere.restitution << "), restitution measured "
+             << r.restitution << "\nwrote " << (ctx.outDir / "timeseries.csv").string() << ", summary.ini, scene.ini\n";
   return 0;
 }
 
-const SceneRegistrar kImpact(SceneDefinition{"impact", "two ice spheres head-on, or a sphere on a plane (Hertz check)",
+const SceneRegistrar kImpact(SceneDefinition{"impact", "two ice spheres head-on, or a sphere on a plane (Hertz check at ice-restitution = 1)",
                                              declareImpact, runImpactScene, nullptr, /*writesVtk=*/true});
 
 }  // namespace
