@@ -130,6 +130,12 @@ ImpactResult runImpact(const ImpactSetup& s, const std::string& csvPath, int vtk
   if (t0 < 0 || t1 < 0) throw std::runtime_error("impact: the spheres did not separate within the time limit");
   r.contactDuration = t1 - t0;
   r.restitution = -vn / s.approachSpeed;
+  const auto& st = ps.store();
+  // on the plane the sphere slides along x and friction spins it about +y (rolling forward); head-on,
+  // sphere 0 slides along +y on sphere 1 and friction at its contact point (R, 0, 0) spins it about -z
+  r.tangentialVelocityAfter = s.sphereOnPlane ? st.velocity[0].x() : st.velocity[0].y();
+  r.spinAfter = s.sphereOnPlane ? st.angularVelocity[0].y() : -st.angularVelocity[0].z();
+  r.contactSlipAfter = vt;
   return r;
 }
 
@@ -171,6 +177,9 @@ int runImpactScene(const RunContext& ctx) {
   sum.add("restitution_input", s.sphere.restitution);
   sum.add("max_overlap_m", r.maxOverlap);
   sum.add("max_normal_force_N", r.maxNormalForce);
+  sum.add("tangential_velocity_after_m_per_s", r.tangentialVelocityAfter, "sphere 0's centre, along tangential-speed");
+  sum.add("spin_after_rad_per_s", r.spinAfter, "sphere 0, positive when rolling with that velocity");
+  sum.add("contact_slip_after_m_per_s", r.contactSlipAfter, "slip of the contact point at separation");
   if (ctx.log)
     // the Hertz duration is the elastic one: a damped contact (e < 1) lasts longer, so say what is compared
     *ctx.log << "impact (" << p.getText("mode") << "): contact " << r.contactDuration << " s, "

@@ -28,6 +28,12 @@ struct ImpactResult {
   double restitution = 0.0;            // separation speed / approach speed [-]
   double maxOverlap = 0.0;             // [m]
   double maxNormalForce = 0.0;         // [N]
+  // sphere 0 at separation: its centre's tangential velocity (along the tangential-speed direction), its
+  // spin about the axis normal to the plane of the motion (positive: rolling with that velocity), and
+  // the slip speed of the contact point
+  double tangentialVelocityAfter = 0.0;  // [m/s]
+  double spinAfter = 0.0;                // [rad/s]
+  double contactSlipAfter = 0.0;         // [m/s]
   double effectiveMass = 0.0, effectiveRadius = 0.0, effectiveYoung = 0.0;
 };
 

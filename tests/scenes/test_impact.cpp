@@ -105,3 +105,26 @@ TEST(ImpactRestitution, LiggghtsUnclippedLawReboundsAsItsOde) {
     EXPECT_LT(r.restitution, 0.2);
   }
 }
+
+// An elastic oblique impact on a plane that slides throughout (issue 28 item 21): Coulomb friction gives
+// the tangential impulse mu J_n with J_n = m (1 + e) v_n, so the centre loses mu (1 + e) v_n of its
+// tangential speed and gains the spin (5/2) mu (1 + e) v_n / R (I = 2/5 m R^2); the slip stays positive
+// (v_t - 3.5 mu (1 + e) v_n = 0.65 m/s), so the closed form holds. Tolerance 1 % of the change (the
+// lever arm is R - delta/2, not R: 0.2 % less spin). With damping (e < 1) the measured tangential
+// impulse falls below mu J_n (86 % at e = 0.5, 25 % at e = 0.2; issue 28 note, not yet explained),
+// so this test is elastic.
+TEST(ImpactOblique, ElasticSlidingImpactOnAPlaneGivesTheCoulombImpulse) {
+  ImpactSetup s = setup(true, 1.0);
+  s.tangentialSpeed = 1.0;
+  s.sphere.friction = 0.05;
+  s.plane.friction = 0.05;
+  const ImpactResult r = runImpact(s);
+  const double mu = 0.05, vn = s.approachSpeed, dv = mu * (1.0 + r.restitution) * vn;
+  std::printf("oblique: e %.4f, v_t %.5f (expected %.5f), spin %.4f rad/s (expected %.4f), slip %.4f m/s\n",
+              r.restitution, r.tangentialVelocityAfter, 1.0 - dv, r.spinAfter, 2.5 * dv / s.radius, r.contactSlipAfter);
+  EXPECT_NEAR(r.restitution, 1.0, 0.01);
+  EXPECT_NEAR(1.0 - r.tangentialVelocityAfter, dv, 0.01 * dv);
+  EXPECT_NEAR(r.spinAfter, 2.5 * dv / s.radius, 0.01 * 2.5 * dv / s.radius);
+  EXPECT_NEAR(r.contactSlipAfter, r.tangentialVelocityAfter - r.spinAfter * s.radius, 1e-3 * dv);
+  EXPECT_GT(r.contactSlipAfter, 0.5);
+}
