@@ -41,6 +41,7 @@ void Parameters::real(const std::string& key, double value, const std::string& u
   s.hi = hi;
   s.loInclusive = loInclusive;
   s.hiInclusive = hiInclusive;
+  s.defaultValue = s.value;
   if (!m_specs.count(key)) m_order.push_back(key);
   m_specs[key] = s;
 }
@@ -58,6 +59,7 @@ void Parameters::integer(const std::string& key, long value, const std::string& 
   s.description = description;
   s.lo = double(lo);
   s.hi = double(hi);
+  s.defaultValue = s.value;
   if (!m_specs.count(key)) m_order.push_back(key);
   m_specs[key] = s;
 }
@@ -70,6 +72,7 @@ void Parameters::text(const std::string& key, const std::string& value, const st
   s.value = value;
   s.description = description;
   s.choices = std::move(choices);
+  s.defaultValue = s.value;
   if (!m_specs.count(key)) m_order.push_back(key);
   m_specs[key] = s;
 }
@@ -178,6 +181,13 @@ std::string Parameters::getText(const std::string& key) const {
 }
 
 bool Parameters::isSet(const std::string& key) const { return spec(key).wasSet; }
+
+bool Parameters::given(const std::string& key) const {
+  const Spec& s = spec(key);
+  if (!s.wasSet) return false;
+  if (s.kind == Kind::Text) return s.value != s.defaultValue;
+  return std::stod(s.value) != std::stod(s.defaultValue);  // "2" and "2.0" are the same value
+}
 
 void Parameters::validateAll() const {
   for (const auto& [k, s] : m_specs) check(s);

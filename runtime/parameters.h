@@ -31,6 +31,7 @@ class Parameters {
     bool hiInclusive = true;
     std::vector<std::string> choices;  // Text: allowed values (empty: any)
     bool wasSet = false;
+    std::string defaultValue;  // as declared
   };
 
   // Declarations (a scene declares each key once; redeclaring replaces the default).
@@ -52,6 +53,9 @@ class Parameters {
   long getInteger(const std::string& key) const;
   std::string getText(const std::string& key) const;
   bool isSet(const std::string& key) const;
+  // Set to a value other than its default: what the user chose, also when the parameters come back
+  // from a scene.ini (a rerun with --config, or a resume), which lists every key.
+  bool given(const std::string& key) const;
   bool has(const std::string& key) const { return m_specs.count(key) != 0; }
 
   // Checks every value against its declaration.

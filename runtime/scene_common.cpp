@@ -140,12 +140,8 @@ void checkDiskEstimate(const std::filesystem::path& dir, double bytes, const std
 void runSampled(btx::IceWorld& world, double endTime, double sampleInterval, const RunContext& ctx,
                 const std::string& label, const std::function<void(btx::IceWorld&)>& sample) {
   const double dt = world.config().timeStep;
-  checkStepCount(endTime, dt);
+  requireStepsFor(endTime, dt);
   const long totalSteps = std::lround(endTime / dt);
-  // a run of no step would report its initial state as a result
-  if (totalSteps < 1)
-    throw ParameterError("parameter 'duration' = " + formatNumber(endTime) + " s is shorter than one time step (dt = " +
-                         formatNumber(dt) + " s): the run would take no step");
   const long stepsPerSample = std::max(1L, std::lround(sampleInterval / dt));
   Progress progress(ctx.log, label, endTime, ctx.quiet);
   sample(world);
@@ -213,6 +209,14 @@ void checkStepCount(double duration, double dt) {
       << " steps; allowed at most " << kMaxRunSteps << " (weeks of wall time): shorten 'duration' or raise 'dt'";
     throw ParameterError(m.str());
   }
+}
+
+void requireStepsFor(double duration, double dt) {
+  checkStepCount(duration, dt);
+  // a run of no step would report its initial state as a result
+  if (std::lround(duration / dt) < 1)
+    throw ParameterError("parameter 'duration' = " + formatNumber(duration) + " s is shorter than one time step (dt = " +
+                         formatNumber(dt) + " s): the run would take no step");
 }
 
 void checkLatticeTimeStep(double dt, double limit, std::ostream* log) {

@@ -88,6 +88,8 @@ void adviseTimeStep(const btx::IceWorld& world, double referenceSpeed, const Run
 // run is refused before its first step (ParameterError naming 'duration' and 'dt').
 constexpr double kMaxRunSteps = 1e9;
 void checkStepCount(double duration, double dt);
+// checkStepCount, and at least one step (a run of none would report its initial state as a result).
+void requireStepsFor(double duration, double dt);
 
 // A dt the user gave against the bonded lattice's computed stability limit (ice/lattice_stability.h):
 // refused (ParameterError naming 'dt') at or above the limit, where the undamped lattice blows up;

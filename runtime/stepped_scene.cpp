@@ -63,7 +63,7 @@ int advance(SteppedScene& scene, const RunContext& ctx, DriverState d, const std
   const long stepsPerSample = std::max(1L, std::lround(scene.outputInterval() / dt));
   Progress progress(ctx.log, sceneName, scene.duration(), ctx.quiet, scene.time());
   int exitCode = 0;
-  for (long s = d.step + 1; s <= totalSteps; ++s) {
+  for (long s = d.step + 1; s <= totalSteps && !scene.finished(); ++s) {
     if (pendingSignal() != 0) {  // (arrived while the scene was built)
       exitCode = 128 + int(pendingSignal());
       break;
@@ -96,7 +96,7 @@ int advance(SteppedScene& scene, const RunContext& ctx, DriverState d, const std
   scene.flushOutputs();
   if (ctx.checkpointEvery > 0) writeRunCheckpoint(scene, ctx, sceneName, d);  // a later resume can extend the run
   scene.writeSummary(ctx, true);
-  return 0;
+  return scene.completedExitCode();
 }
 
 // The time loop; a run that blows up (or fails otherwise) keeps every output written so far, and its
@@ -112,6 +112,23 @@ int loop(SteppedScene& scene, const RunContext& ctx, const DriverState& d) {
 }
 
 }  // namespace
+
+void stepThrough(SteppedScene& scene, std::ostream* log, bool quiet, const std::string& label) {
+  const double dt = scene.timeStep();
+  const long totalSteps = std::lround(scene.duration() / dt);
+  const long stepsPerSample = std::max(1L, std::lround(scene.outputInterval() / dt));
+  Progress progress(log, label, scene.duration(), quiet, scene.time());
+  scene.record(0);
+  for (long s = 1; s <= totalSteps && pendingSignal() == 0 && !scene.finished(); ++s) {
+    scene.step();
+    if (s % stepsPerSample == 0 || s == totalSteps) {
+      scene.checkHealth();
+      scene.record(s % stepsPerSample == 0 ? stepsPerSample : s % stepsPerSample);
+      progress.update(scene.time(), scene.progressText());
+    }
+  }
+  progress.finish(scene.time());
+}
 
 std::filesystem::path checkpointPath(const std::filesystem::path& outDir) { return outDir / "checkpoint.bin"; }
 

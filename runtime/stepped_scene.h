@@ -30,6 +30,8 @@ class SteppedScene {
   virtual void step() = 0;
   // One output sample, averaging over the last stepsInInterval steps (0 at t = 0).
   virtual void record(long stepsInInterval) = 0;
+  // True once the scene has what it runs for (the loop then ends early, as a complete run).
+  virtual bool finished() const { return false; }
   // Throws std::runtime_error with a diagnostic when the state is non-finite or blown up.
   virtual void checkHealth() const = 0;
   // Extra text for progress lines (particle counts, loads).
@@ -39,6 +41,9 @@ class SteppedScene {
   virtual void flushOutputs() = 0;
   // summary.ini (complete = false: the run stopped early; the file says so).
   virtual void writeSummary(const RunContext& ctx, bool complete) = 0;
+  // The exit code of a run that reached its duration (non-zero: the scene could not measure what it
+  // reports, and its summary says so).
+  virtual int completedExitCode() const { return 0; }
   virtual void saveState(StateWriter& out) const = 0;
   virtual void loadState(StateReader& in) = 0;
   // `icebond resume DIR --stability`: the time-step stability of the current state (default: none)
@@ -50,6 +55,11 @@ int runSteppedScene(SteppedScene& scene, const RunContext& ctx);
 // Continues the run in ctx.outDir from its checkpoint (the scene built from the run's scene.ini, whose
 // duration may have been extended).
 int resumeSteppedScene(SteppedScene& scene, const RunContext& ctx);
+
+// Steps a scene from t = 0 to its end in memory (outputs as the scene opened them; no checkpoint, no
+// summary): record(0), then the loop's steps, health checks and samples; a pending SIGINT/SIGTERM
+// stops it after the step in progress.
+void stepThrough(SteppedScene& scene, std::ostream* log, bool quiet, const std::string& label);
 
 // The checkpoint of a run directory.
 std::filesystem::path checkpointPath(const std::filesystem::path& outDir);

@@ -29,7 +29,8 @@ void declareBending(Parameters& p) {
   p.real("gravity", 0.0, "m/s^2", "gravity (0: weightless beam as in Eq. 9)", 0.0, 100.0);
   p.real("bond-youngs-modulus", 0.0, "Pa", "bond modulus E of k_n = E / D (0: ice-youngs-modulus)", 0.0, 1e13);
   p.positive("bond-strength", 0.49e6, "Pa", "critical bond stress sigma_c (also tau_c unless bond-shear-strength is set)");
-  p.positive("bond-shear-strength", 0.49e6, "Pa", "critical bond shear stress tau_c (default: bond-strength)");
+  // 0, not bond-strength's value, as the default: scene.ini then reruns the run it records
+  p.real("bond-shear-strength", 0.0, "Pa", "critical bond shear stress tau_c (0: bond-strength)", 0.0, 1e12);
   p.real("bond-damping", 0.1, "-", "viscous bond damping ratio zeta", 0.0, 10.0);
   p.real("bond-radius-multiplier", 1.0, "-", "lambda, bond radius = lambda min(Ri, Rj)", 0.0, 10.0, false, true);
   p.text("bond-normal-stress", "tension-only", "sigma = -Fn/A + |M|R/I (tension-only) or |Fn|/A + |M|R/I (absolute, seed Eq. 7)",
@@ -61,7 +62,7 @@ FourPointBendingSetup readBending(const Parameters& p) {
   s.bond.youngsModulus = p.getReal("bond-youngs-modulus") > 0 ? p.getReal("bond-youngs-modulus") : s.ice.youngsModulus;
   s.bond.poissonRatio = s.ice.poissonRatio;
   s.bond.tensileStrength = p.getReal("bond-strength");
-  s.bond.shearStrength = p.isSet("bond-shear-strength") ? p.getReal("bond-shear-strength") : s.bond.tensileStrength;
+  s.bond.shearStrength = p.getReal("bond-shear-strength") > 0 ? p.getReal("bond-shear-strength") : s.bond.tensileStrength;
   s.bond.dampingRatio = p.getReal("bond-damping");
   s.bond.radiusMultiplier = p.getReal("bond-radius-multiplier");
   s.normalStress = p.getText("bond-normal-stress") == "absolute" ? ice::NormalStressMeasure::Absolute

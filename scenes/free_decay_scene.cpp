@@ -17,6 +17,7 @@
 #include "floater/floater.h"
 #include "runtime/output.h"
 #include "runtime/scene_common.h"
+#include "runtime/stepped_scene.h"
 
 namespace icebond::scenes {
 
@@ -34,19 +35,17 @@ int dofIndex(const std::string& name) {
 
 const char* dofName(int dof) { return dof >= 0 && dof < 6 ? kDofNames[dof] : "?"; }
 
-FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath, std::ostream* log,
-                             bool quiet) {
+void FreeDecayScene::prepare(const FreeDecaySetup& s, std::ostream* log) {
+  m_setup = s;
   requireRange("dof index", s.dof, 0, true, 5, true);
   requireRange("offset", s.offset, -50.0, true, 50.0, true);
   requireRange("dt", s.timeStep, 1e-5, true, 1.0, true);
   requireRange("sample-interval", s.sampleInterval, s.timeStep, true, 100.0, true);
   requireRange("duration", s.duration, 0.0, true, 1e6, true);
-  FreeDecayResult r;
+  FreeDecayResult& r = m_result;
   btx::IceWorldConfig wc;
   wc.timeStep = s.timeStep;
   const ice::Material steel = ice::defaultSteel();
-  std::unique_ptr<btx::IceWorld> worldPtr;
-  btx::HullBody* hullPtr = nullptr;
   if (!s.floaterFile.empty()) {
     // a floater definition: the same path for every platform (floater/floater.h)
     const FloaterModel model = prepareFloater(readFloaterFile(s.floaterFile));
@@ -74,11 +73,11 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
     r.duration = s.duration > 0 ? s.duration : 8.0 * r.predictedPeriod;
     r.shortestPeriod = *std::min_element(model.naturalPeriods.begin(), model.naturalPeriods.end());
     wc.particles.gravity = Eigen::Vector3d(0, 0, -fd.water.gravity);
-    worldPtr = std::make_unique<btx::IceWorld>(wc);
+    m_world = std::make_unique<btx::IceWorld>(wc);
     btx::HullBodyDef def = floaterHullDef(model, &steel);
     if (s.singleDof) def.locks = hydro::DofLocks::freeOnly({s.dof});
     def.initialPosition(s.dof) = s.dof < 3 ? s.offset : s.offset * M_PI / 180.0;
-    hullPtr = &btx::HullBody::create(*worldPtr, def);
+    m_hull = &btx::HullBody::create(*m_world, def);
     FloaterLoadOptions lo;
     lo.nonlinearHydrostatics = s.nonlinearHydrostatics;
     lo.mooringModel = s.mooring == SparMooring::LumpedMass ? mooring::MooringModel::LumpedMass
@@ -86,7 +85,7 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
     lo.mooringSettle = s.mooringSettle;
     lo.radiationSampleInterval = s.radiationSampleInterval;
     lo.radiationMemory = s.radiationMemory;
-    addFloaterLoads(*hullPtr, model, lo);
+    addFloaterLoads(*m_hull, model, lo);
   } else {
     std::optional<CoupledArcticSparDesign> coupled;
     if (s.mooring == SparMooring::Spring) {
@@ -114,7 +113,7 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
     r.shortestPeriod = *std::min_element(predicted, predicted + 6);
 
     wc.particles.gravity = Eigen::Vector3d(0, 0, -water.gravity);
-    worldPtr = std::make_unique<btx::IceWorld>(wc);
+    m_world = std::make_unique<btx::IceWorld>(wc);
     btx::HullBodyDef def = arcticSparHullDef(d, &steel);
     if (s.singleDof) def.locks = hydro::DofLocks::freeOnly({s.dof});
     def.initialPosition(s.dof) = s.dof < 3 ? s.offset : s.offset * M_PI / 180.0;
@@ -137,7 +136,7 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
         throw ParameterError("parameter 'wamit' = '" + s.wamitRoot + "': " + e.what());
       }
     }
-    hullPtr = &btx::HullBody::create(*worldPtr, def);
+    m_hull = &btx::HullBody::create(*m_world, def);
     SparLoadOptions lo;
     lo.nonlinearHydrostatics = s.nonlinearHydrostatics;
     lo.hydrostaticStiffness = &stiffness;
@@ -147,14 +146,13 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
     lo.mooringSettle = s.mooringSettle;
     lo.springStiffness = s.springStiffness;
     lo.yawStiffness = s.yawStiffness;
-    addArcticSparLoads(*hullPtr, d, coupled ? &*coupled : nullptr, lo);
+    addArcticSparLoads(*m_hull, d, coupled ? &*coupled : nullptr, lo);
     if (wamit) {
-      hullPtr->addLoad(std::make_unique<hydro::RadiationMemory>(hydro::RetardationFunction::fromDamping(
+      m_hull->addLoad(std::make_unique<hydro::RadiationMemory>(hydro::RetardationFunction::fromDamping(
           wamit->frequencies, wamit->damping, s.radiationSampleInterval, s.radiationMemory)));
     }
   }
-  btx::IceWorld& world = *worldPtr;
-  btx::HullBody& hull = *hullPtr;
+  requireStepsFor(r.duration, s.timeStep);
   // dt against the shortest natural period of the linear model: advised 100 steps a period, refused
   // below 10 (the symplectic step then distorts the period and the damping it is run to measure)
   if (std::isfinite(r.shortestPeriod) && r.shortestPeriod > 0) {
@@ -168,40 +166,75 @@ FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath
            << " s) with " << r.shortestPeriod / s.timeStep << " steps (advice: dt <= " << advice << " s)\n";
   }
 
+  m_toOut = s.dof < 3 ? 1.0 : 180.0 / M_PI;
+}
+
+void FreeDecayScene::openCsv(const std::filesystem::path& file, bool append) {
   std::vector<std::string> cols = {"time_s",   "surge_m",   "sway_m", "heave_m",
                                    "roll_deg", "pitch_deg", "yaw_deg"};
-  for (auto& c : hull.loadColumns()) cols.push_back(c);
-  std::optional<CsvWriter> csv;
-  if (!csvPath.empty()) csv.emplace(csvPath, cols);
-  std::vector<double> times, signal, row;
-  row.reserve(cols.size());
-  const double toOut = s.dof < 3 ? 1.0 : 180.0 / M_PI;
-  auto sample = [&](btx::IceWorld&) {
-    const hydro::HullState& st = hull.state();
-    // a hull that went non-finite (a statically unstable floater capsizes) ends the run here: the rows so
-    // far stay, and no summary claims a period or damping measured from it
-    if (!st.position.allFinite() || !st.velocity.allFinite()) {
-      std::ostringstream m;
-      m << "free-decay: the hull's state is not finite at t = " << st.time << " s (last finite sample at t = "
-        << (times.empty() ? 0.0 : times.back()) << " s); no period or damping ratio is measured. A floater that is "
-        << "statically unstable capsizes: `icebond floater check` prints its static restoring and GM";
-      throw std::runtime_error(m.str());
-    }
-    row.clear();
-    row.push_back(st.time);
-    for (int i = 0; i < 6; ++i) row.push_back(i < 3 ? st.position(i) : st.position(i) * 180.0 / M_PI);
-    hull.loadValues(row);
-    if (csv) csv->row(row);
-    times.push_back(st.time);
-    signal.push_back(st.position(s.dof) * toOut);
-  };
-  Parameters none;
-  RunContext ctx{none, {}, 0, 0, quiet, log, 0.0, "free-decay"};
-  runSampled(world, r.duration, s.sampleInterval, ctx, "free-decay", sample);
-  r.samples = long(times.size());
-  r.simulated = times.empty() ? 0.0 : times.back();
-  r.estimate = hydro::estimateDecay(times, signal, 0.0);
-  return r;
+  for (auto& c : m_hull->loadColumns()) cols.push_back(c);
+  m_csvPath = file;
+  m_csv.emplace(file, cols, append);
+  m_row.reserve(cols.size());
+}
+
+void FreeDecayScene::checkHealth() const {
+  const hydro::HullState& st = m_hull->state();
+  // a hull that went non-finite (a statically unstable floater capsizes) ends the run here: the rows so
+  // far stay, and no summary claims a period or damping measured from it
+  if (!st.position.allFinite() || !st.velocity.allFinite()) {
+    std::ostringstream m;
+    m << "free-decay: the hull's state is not finite at t = " << st.time << " s (last finite sample at t = "
+      << (m_times.empty() ? 0.0 : m_times.back()) << " s); no period or damping ratio is measured. A floater that is "
+      << "statically unstable capsizes: `icebond floater check` prints its static restoring and GM";
+    throw std::runtime_error(m.str());
+  }
+}
+
+void FreeDecayScene::record(long) {
+  const hydro::HullState& st = m_hull->state();
+  m_row.clear();
+  m_row.push_back(st.time);
+  for (int i = 0; i < 6; ++i) m_row.push_back(i < 3 ? st.position(i) : st.position(i) * 180.0 / M_PI);
+  m_hull->loadValues(m_row);
+  if (m_csv) m_csv->row(m_row);
+  m_times.push_back(st.time);
+  m_signal.push_back(st.position(m_setup.dof) * m_toOut);
+}
+
+const FreeDecayResult& FreeDecayScene::finish() {
+  m_result.samples = long(m_times.size());
+  m_result.simulated = m_times.empty() ? 0.0 : m_times.back();
+  m_result.estimate = hydro::estimateDecay(m_times, m_signal, 0.0);
+  return m_result;
+}
+
+void FreeDecayScene::saveState(StateWriter& out) const {
+  out.tag("free-decay");
+  out.write(m_setup.timeStep);
+  m_world->saveState(out);
+  out.writeVector(m_times);
+  out.writeVector(m_signal);
+}
+
+void FreeDecayScene::loadState(StateReader& in) {
+  in.expectTag("free-decay");
+  const double dt = in.read<double>();
+  if (dt != m_setup.timeStep)
+    throw CheckpointError("checkpoint's time step " + std::to_string(dt) + " s differs from the rebuilt scene's " +
+                          std::to_string(m_setup.timeStep) + " s");
+  m_world->loadState(in);
+  in.readVector(m_times);
+  in.readVector(m_signal);
+}
+
+FreeDecayResult runFreeDecay(const FreeDecaySetup& s, const std::string& csvPath, std::ostream* log,
+                             bool quiet) {
+  FreeDecayScene scene;
+  scene.prepare(s, log);
+  if (!csvPath.empty()) scene.openCsv(csvPath, false);
+  stepThrough(scene, log, quiet, "free-decay");
+  return scene.finish();
 }
 
 namespace {
@@ -269,14 +302,13 @@ void declareFreeDecay(Parameters& p) {
   p.real("gravity", a.water.gravity, "m/s^2", "gravitational acceleration", 0.1, 100.0);
 }
 
-int runFreeDecayScene(const RunContext& ctx) {
-  const Parameters& p = ctx.params;
+FreeDecaySetup setupFromParameters(const Parameters& p) {
   FreeDecaySetup s;
   const std::string floater = p.getText("floater");
   if (floater != "design") {
     s.floaterFile = resolveFloaterFile(floater).string();
     for (const char* k : kDesignKeys)
-      if (p.isSet(k))
+      if (p.given(k))
         throw ParameterError("parameter '" + std::string(k) + "' belongs to the built-in design (floater=design); "
                              "floater = '" + floater + "' defines the platform: set it in the floater file");
   }
@@ -296,7 +328,7 @@ int runFreeDecayScene(const RunContext& ctx) {
   s.mooring = moor == "catenary"      ? SparMooring::Catenary
               : moor == "lumped-mass" ? SparMooring::LumpedMass
                                       : SparMooring::Spring;
-  s.mooringChosen = p.isSet("mooring");
+  s.mooringChosen = p.given("mooring");
   s.mooringSettle = p.getReal("mooring-settle");
   s.wamitLength = p.getReal("wamit-ulen");
   s.radiationSampleInterval = p.getReal("radiation-sample-interval");
@@ -314,9 +346,32 @@ int runFreeDecayScene(const RunContext& ctx) {
   s.spar.addedMass.keelDiscCoefficient = p.getReal("keel-added-mass-coefficient");
   s.spar.water.density = p.getReal("water-density");
   s.spar.water.gravity = p.getReal("gravity");
-  const FreeDecayResult r = runFreeDecay(s, (ctx.outDir / "timeseries.csv").string(), ctx.log, ctx.quiet);
+  return s;
+}
+
+}  // namespace
+
+void FreeDecayScene::build(const RunContext& ctx) {
+  m_outDir = ctx.outDir;
+  m_csvPath = m_outDir / "timeseries.csv";  // known before the outputs open: a resume truncates it first
+  prepare(setupFromParameters(ctx.params), ctx.log);
+}
+
+void FreeDecayScene::writeSummary(const RunContext& ctx, bool complete) {
+  flushOutputs();
+  const FreeDecaySetup& s = m_setup;
+  const FreeDecayResult& r = finish();
   const char* name = dofName(s.dof);
   SummaryWriter sum(ctx.outDir / "summary.ini", "IceBond free-decay scene results (" + r.floaterName + ")");
+  if (!complete) {
+    // a run stopped early (signal, or a state gone non-finite) claims no measured value
+    sum.add("complete", std::string("false"), "stopped before 'duration'; no period or damping ratio is claimed");
+    sum.add("floater", r.floaterName);
+    sum.add("dof", std::string(name));
+    sum.add("duration_s", r.duration, "asked for");
+    sum.add("simulated_s", r.simulated, "the last finite sample");
+    return;
+  }
   sum.add("floater", r.floaterName);
   if (!s.floaterFile.empty()) sum.add("floater_file", s.floaterFile);
   sum.add("dof", std::string(name));
@@ -364,14 +419,20 @@ int runFreeDecayScene(const RunContext& ctx) {
       *ctx.log << "free-decay " << name << ": fewer than 2 up-crossings in " << r.duration
                << " s: no period or damping ratio measured; run longer (parameter 'duration', 0: 8 predicted periods "
                << "of " << r.predictedPeriod << " s); outputs in " << ctx.outDir.string() << "\n";
-    return 4;
   }
-  return 0;
+}
+
+
+namespace {
+
+int runFreeDecayScene(const RunContext& ctx) {
+  FreeDecayScene scene;
+  return runSteppedScene(scene, ctx);
 }
 
 const SceneRegistrar kFreeDecay(SceneDefinition{
     "free-decay", "Arctic Spar free decay in one DOF: natural period and damping vs the paper",
-    declareFreeDecay, runFreeDecayScene});
+    declareFreeDecay, runFreeDecayScene, [] { return std::unique_ptr<SteppedScene>(new FreeDecayScene()); }});
 
 }  // namespace
 }  // namespace icebond::scenes

@@ -8,12 +8,20 @@
 // stand-in of the hull design (spring at the fairlead level + constant vertical pull; default) or the
 // 14-line system of mooring/arctic_spar_mooring.h (quasi-static catenary or lumped-mass lines), with
 // hull and mooring designed together (designArcticSparWithMooring).
+#include <filesystem>
+#include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "hydro/decay_analysis.h"
 #include "hydro/radiation_memory.h"
+#include "bullet_ext/hull_body.h"
+#include "bullet_ext/ice_world.h"
 #include "floater/arctic_spar.h"
+#include "runtime/output.h"
+#include "runtime/stepped_scene.h"
 
 namespace icebond::scenes {
 
@@ -59,6 +67,47 @@ struct FreeDecayResult {
   double duration = 0.0;         // asked for [s]
   double simulated = 0.0;        // reached (less than duration after SIGINT/SIGTERM) [s]
   long samples = 0;
+};
+
+// The free decay as a stepped scene (runtime/stepped_scene.h): `icebond run free-decay` runs it in the
+// one loop (progress, checkpoints, SIGINT/SIGTERM, resume, the health check); runFreeDecay() steps it
+// to its end in memory.
+class FreeDecayScene final : public SteppedScene {
+ public:
+  // Builds the world and hull of a set-up (checks it; fills result()'s set-up fields).
+  void prepare(const FreeDecaySetup& setup, std::ostream* log);
+  void openCsv(const std::filesystem::path& file, bool append);
+  // The estimate from the samples so far.
+  const FreeDecayResult& finish();
+
+  void build(const RunContext& ctx) override;
+  void openOutputs(const RunContext&, bool append) override { openCsv(m_outDir / "timeseries.csv", append); }
+  double timeStep() const override { return m_setup.timeStep; }
+  double duration() const override { return m_result.duration; }
+  double outputInterval() const override { return m_setup.sampleInterval; }
+  double time() const override { return m_world->time(); }
+  void step() override { m_world->step(); }
+  void record(long stepsInInterval) override;
+  void checkHealth() const override;
+  std::vector<std::filesystem::path> growingOutputs() const override { return {m_csvPath}; }
+  void flushOutputs() override {
+    if (m_csv) m_csv->flush();
+  }
+  void writeSummary(const RunContext& ctx, bool complete) override;
+  // exit 4 when the run reached its end without 2 up-crossings: nothing measured
+  int completedExitCode() const override { return m_result.estimate.valid() ? 0 : 4; }
+  void saveState(StateWriter& out) const override;
+  void loadState(StateReader& in) override;
+
+ private:
+  FreeDecaySetup m_setup;
+  FreeDecayResult m_result;
+  std::filesystem::path m_outDir, m_csvPath;
+  std::unique_ptr<btx::IceWorld> m_world;
+  btx::HullBody* m_hull = nullptr;
+  std::optional<CsvWriter> m_csv;
+  std::vector<double> m_row, m_times, m_signal;  // m_signal: the DOF's motion (m or deg) at m_times
+  double m_toOut = 1.0;
 };
 
 // Runs the free decay; csvPath empty: no CSV.

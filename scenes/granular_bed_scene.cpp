@@ -10,6 +10,7 @@
 
 #include "runtime/output.h"
 #include "runtime/scene_common.h"
+#include "runtime/stepped_scene.h"
 
 namespace icebond::scenes {
 
@@ -79,47 +80,108 @@ void declareBed(Parameters& p) {
   declareRestitutionModel(p);
 }
 
-int runBedScene(const RunContext& ctx) {
-  const Parameters& p = ctx.params;
-  GranularBedSetup s;
-  s.particles = p.getInteger("particles");
-  s.diameter = p.getReal("diameter");
-  s.timeStep = p.getReal("dt");
-  s.layers = int(p.getInteger("layers"));
-  s.material = readMaterial(p, "ice", "ice");
-  s.restitutionModel = readRestitutionModel(p);
-  GranularBed bed = buildGranularBed(s);
-  btx::IceWorld& world = *bed.world;
-  if (ctx.log)
-    *ctx.log << "granular-bed: " << world.particles().store().size() << " spheres (" << bed.perRow << " x "
-             << bed.rows << " x " << bed.layers << "), periodic box " << bed.boxX << " x " << bed.boxY << " m\n";
-  adviseTimeStep(world, 1.0, ctx);
-  {
-    // the outputs before the first row: 6 values a row (about 16 B each), 76 B a particle a snapshot
-    const double rows = p.getReal("duration") / p.getReal("output-interval") + 1.0;
-    double bytes = rows * 6 * 16.0;
-    if (ctx.vtkEvery > 0) bytes += (rows / ctx.vtkEvery + 1.0) * double(world.particles().store().size()) * 76.0;
-    checkDiskEstimate(ctx.outDir, bytes,
-                      "the outputs of 'duration' = " + p.getText("duration") + " s every 'output-interval' = " +
-                          p.getText("output-interval") + " s" +
-                          (ctx.vtkEvery > 0 ? " with --vtk-every " + std::to_string(ctx.vtkEvery) : std::string()));
+// The bed as a stepped scene (runtime/stepped_scene.h): progress, checkpoints, SIGINT/SIGTERM and
+// resume come from the one loop that runs spar-ice.
+class GranularBedScene final : public SteppedScene {
+ public:
+  void build(const RunContext& ctx) override {
+    const Parameters& p = ctx.params;
+    m_outDir = ctx.outDir;
+    GranularBedSetup s;
+    s.particles = p.getInteger("particles");
+    s.diameter = p.getReal("diameter");
+    s.timeStep = p.getReal("dt");
+    s.layers = int(p.getInteger("layers"));
+    s.material = readMaterial(p, "ice", "ice");
+    s.restitutionModel = readRestitutionModel(p);
+    m_duration = p.getReal("duration");
+    m_outputInterval = p.getReal("output-interval");
+    requireStepsFor(m_duration, s.timeStep);
+    m_bed = buildGranularBed(s);
+    btx::IceWorld& world = *m_bed.world;
+    if (ctx.log)
+      *ctx.log << "granular-bed: " << world.particles().store().size() << " spheres (" << m_bed.perRow << " x "
+               << m_bed.rows << " x " << m_bed.layers << "), periodic box " << m_bed.boxX << " x " << m_bed.boxY
+               << " m\n";
+    adviseTimeStep(world, 1.0, ctx);
   }
-  CsvWriter csv(ctx.outDir / "timeseries.csv",
-                {"time_s", "kinetic_energy_J", "contact_energy_J", "potential_energy_J", "mean_z_m", "contacts"});
-  std::optional<VtkSeriesWriter> vtk;
-  if (ctx.vtkEvery > 0) vtk.emplace(ctx.outDir);
-  long samples = 0;
-  runSampled(world, p.getReal("duration"), p.getReal("output-interval"), ctx, "granular-bed", [&](btx::IceWorld& w) {
-    const auto& ps = w.particles();
+  void openOutputs(const RunContext& ctx, bool append) override {
+    const Parameters& p = ctx.params;
+    {
+      // the outputs before the first row: 6 values a row (about 16 B each), 76 B a particle a snapshot
+      const double rows = m_duration / m_outputInterval + 1.0;
+      double bytes = rows * 6 * 16.0;
+      if (ctx.vtkEvery > 0) bytes += (rows / ctx.vtkEvery + 1.0) * double(world().particles().store().size()) * 76.0;
+      checkDiskEstimate(ctx.outDir, bytes,
+                        "the outputs of 'duration' = " + p.getText("duration") + " s every 'output-interval' = " +
+                            p.getText("output-interval") + " s" +
+                            (ctx.vtkEvery > 0 ? " with --vtk-every " + std::to_string(ctx.vtkEvery) : std::string()));
+    }
+    m_csv.emplace(m_outDir / "timeseries.csv",
+                  std::vector<std::string>{"time_s", "kinetic_energy_J", "contact_energy_J", "potential_energy_J",
+                                           "mean_z_m", "contacts"},
+                  append);
+    m_vtkEvery = ctx.vtkEvery;
+    if (m_vtkEvery > 0) {
+      m_vtk.emplace(m_outDir);
+      if (append) m_vtk->restore(m_vtkTimes);
+    }
+  }
+  double timeStep() const override { return m_bed.world->config().timeStep; }
+  double duration() const override { return m_duration; }
+  double outputInterval() const override { return m_outputInterval; }
+  double time() const override { return m_bed.world->time(); }
+  void step() override { m_bed.world->step(); }
+  void record(long) override {
+    const auto& ps = world().particles();
     double meanZ = 0;
     for (const auto& x : ps.store().position) meanZ += x.z();
     meanZ /= double(ps.store().size());
-    csv.row({w.time(), ps.kineticEnergy(), ps.contactElasticEnergy(), ps.gravitationalPotentialEnergy(), meanZ,
-             double(ps.activeContactCount())});
-    if (vtk && samples % ctx.vtkEvery == 0) vtk->write(w.time(), ps.store());
-    ++samples;
-  });
-  return 0;
+    m_csv->row({world().time(), ps.kineticEnergy(), ps.contactElasticEnergy(), ps.gravitationalPotentialEnergy(),
+                meanZ, double(ps.activeContactCount())});
+    if (m_vtk && m_samples % m_vtkEvery == 0) m_vtk->write(world().time(), ps.store());
+    ++m_samples;
+  }
+  void checkHealth() const override { m_bed.world->particles().checkFinite(m_bed.world->time()); }
+  std::vector<std::filesystem::path> growingOutputs() const override { return {m_outDir / "timeseries.csv"}; }
+  void flushOutputs() override {
+    if (m_csv) m_csv->flush();
+  }
+  // Only a run that stopped early writes a summary: it says how far the time series goes.
+  void writeSummary(const RunContext&, bool complete) override {
+    if (complete) return;
+    SummaryWriter sum(m_outDir / "summary.ini", "IceBond granular-bed scene (stopped early)");
+    sum.add("complete", std::string("false"), "stopped before 'duration'; icebond resume continues it");
+    sum.add("simulated_s", world().time());
+  }
+  void saveState(StateWriter& out) const override {
+    out.tag("granular-bed");
+    m_bed.world->saveState(out);
+    out.write(m_samples);
+    out.writeVector(m_vtk ? m_vtk->times() : std::vector<double>{});
+  }
+  void loadState(StateReader& in) override {
+    in.expectTag("granular-bed");
+    m_bed.world->loadState(in);
+    in.read(m_samples);
+    in.readVector(m_vtkTimes);
+  }
+
+ private:
+  btx::IceWorld& world() const { return *m_bed.world; }
+  std::filesystem::path m_outDir;
+  GranularBed m_bed;
+  double m_duration = 0.0, m_outputInterval = 0.0;
+  std::optional<CsvWriter> m_csv;
+  std::optional<VtkSeriesWriter> m_vtk;
+  int m_vtkEvery = 0;
+  std::int64_t m_samples = 0;
+  std::vector<double> m_vtkTimes;  // snapshot times at the checkpoint (a resume restores the .pvd)
+};
+
+int runBedScene(const RunContext& ctx) {
+  GranularBedScene scene;
+  return runSteppedScene(scene, ctx);
 }
 
 int runBedBench(const BenchArgs& a) {
@@ -154,7 +216,9 @@ int runBedBench(const BenchArgs& a) {
 }
 
 const SceneRegistrar kBedScene(SceneDefinition{"granular-bed", "3 hcp layers of ice spheres on a plane, periodic in x, y",
-                                               declareBed, runBedScene, nullptr, /*writesVtk=*/true});
+                                               declareBed, runBedScene,
+                                               [] { return std::unique_ptr<SteppedScene>(new GranularBedScene()); },
+                                               /*writesVtk=*/true});
 const SceneRegistrar kBedBench(BenchDefinition{"granular-bed", "the LIGGGHTS comparison case", runBedBench});
 
 }  // namespace

@@ -155,7 +155,7 @@ int runMooringDriver(const RunContext& ctx) {
     motion = PrescribedMotion::fromCsv(p.getText("motion-file"));
   } else {
     for (int k = 0; k < 6; ++k)
-      if (p.isSet(std::string("amplitude-") + kDof[k]))
+      if (p.given(std::string("amplitude-") + kDof[k]))
         throw ParameterError(std::string("parameter 'amplitude-") + kDof[k] + "' needs motion=sinusoid");
   }
   const double dt = p.getReal("dt"), t0 = motion.startTime();

@@ -434,7 +434,7 @@ void SparIceScene::build(const RunContext& ctx) {
     if (mooringKind == "spring")
       throw ParameterError("parameter 'mooring' = spring is the built-in design's stand-in (floater=design); floater '" +
                            floater + "' brings its own mooring");
-    if (m_floater->definition.mooring != FloaterMooring::MoorDyn && p.isSet("mooring"))
+    if (m_floater->definition.mooring != FloaterMooring::MoorDyn && p.given("mooring"))
       throw ParameterError("parameter 'mooring' = " + mooringKind + " chooses the line model of a MoorDyn mooring; the "
                            "floater '" + m_floater->definition.name + "' has none");
     water = m_floater->definition.water;

@@ -257,3 +257,51 @@ TEST(Checkpoint, StabilityReportOfACheckpointWritesNothing) {
   EXPECT_EQ(fileText(d / "checkpoint.bin"), ckpt);
   fs::remove_all(d);
 }
+
+// Every time-stepping scene runs in the one loop (runtime/stepped_scene.h), so each resumes bitwise: a
+// run stopped half-way (its checkpoint at the end) and resumed to the full duration writes the
+// uninterrupted run's time series byte for byte, and its summary line for line.
+TEST(Checkpoint, EveryTimeSteppingSceneResumesBitwise) {
+  struct Case {
+    std::string scene, args;
+    double half, whole;
+  };
+  const Case cases[] = {
+      {"granular-bed", "--vtk-every 2 --set particles=300 output-interval=0.005", 0.01, 0.02},
+      // the design's strip theory (no BEM solve): about two heave periods of 24 s
+      {"free-decay", "--set floater=design dof=heave offset=2", 30.0, 60.0},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.scene);
+    const fs::path whole = freshDir(c.scene + "_whole"), split = freshDir(c.scene + "_split");
+    auto r = runCli("run " + c.scene + " --out " + whole.string() + " --threads 1 -q " + c.args +
+                    " duration=" + std::to_string(c.whole));
+    ASSERT_EQ(r.code, 0) << r.output;
+    // (free-decay's first half may measure no period yet: exit 4, its outputs and checkpoint written)
+    r = runCli("run " + c.scene + " --out " + split.string() + " --threads 1 -q " + c.args +
+               " duration=" + std::to_string(c.half) + " --checkpoint-every " + std::to_string(c.half / 2));
+    ASSERT_TRUE(r.code == 0 || r.code == 4) << r.output;
+    ASSERT_TRUE(fs::exists(split / "checkpoint.bin"));
+    r = runCli("resume " + split.string() + " --duration " + std::to_string(c.whole) + " -q");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_EQ(fileText(whole / "timeseries.csv"), fileText(split / "timeseries.csv"));
+    if (fs::exists(whole / "summary.ini")) EXPECT_EQ(fileText(whole / "summary.ini"), fileText(split / "summary.ini"));
+    if (fs::exists(whole / "particles.pvd")) EXPECT_EQ(fileText(whole / "particles.pvd"), fileText(split / "particles.pvd"));
+    fs::remove_all(whole);
+    fs::remove_all(split);
+  }
+}
+
+// A scene that ends on its own (impact: at separation) and was checkpointed at its end resumes to
+// nothing more: no row is added after the separation.
+TEST(Checkpoint, AFinishedImpactResumesToTheSameOutputs) {
+  const fs::path d = freshDir("impact");
+  auto r = runCli("run impact --out " + d.string() + " -q --checkpoint-every 0.001");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string csv = fileText(d / "timeseries.csv"), summary = fileText(d / "summary.ini");
+  r = runCli("resume " + d.string() + " -q");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(fileText(d / "timeseries.csv"), csv);
+  EXPECT_EQ(fileText(d / "summary.ini"), summary);
+  fs::remove_all(d);
+}

@@ -188,12 +188,13 @@ TEST(Cli, ReusedOutputDirectoryAndOptionsAreHandledOpenly) {
   fs::remove_all(out);
 }
 
-// SIGINT during a function-style scene: the step finishes, the CSV ends on a complete row, summary.ini
-// covers the time simulated, and the exit code is 130.
+// SIGINT during a scene's time loop (free-decay of the built-in design: no BEM solve first, so the signal
+// arrives while it steps): the step finishes, the CSV ends on a complete row, summary.ini covers the time
+// simulated and claims no period, and the exit code is 130.
 TEST(Cli, SigintStopsAPlainSceneWithCompleteOutputs) {
   const fs::path out = tempDir("sigint");
   const CliResult r = icebond::testing::runCliShell("timeout --preserve-status -s INT 2 " + std::string(ICEBOND_CLI_PATH) +
-                                                    " run free-decay --set duration=1e5 --out " + out.string());
+                                                    " run free-decay --set floater=design duration=1e5 --out " + out.string());
   EXPECT_EQ(r.code, 130) << r.output;
   EXPECT_NE(r.output.find("interrupted (SIGINT)"), std::string::npos) << r.output;
   const auto kv = icebond::scenes::readKeyValues(out / "summary.ini");
@@ -201,6 +202,8 @@ TEST(Cli, SigintStopsAPlainSceneWithCompleteOutputs) {
   const double simulated = std::stod(kv.at("simulated_s"));
   EXPECT_GT(simulated, 0.0);
   EXPECT_LT(simulated, 1e5);
+  EXPECT_EQ(kv.count("period_s"), 0u) << "an interrupted decay measures nothing";
+  EXPECT_TRUE(fs::exists(out / "checkpoint.bin")) << "the one loop checkpoints on SIGINT";
   std::ifstream csv(out / "timeseries.csv", std::ios::binary);
   std::stringstream text;
   text << csv.rdbuf();
