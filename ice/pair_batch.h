@@ -14,9 +14,8 @@ constexpr int kPairBatchSize = 16;
 struct alignas(64) PairBatch {
   std::uint32_t pair[kPairBatchSize], first[kPairBatchSize], second[kPairBatchSize];
   // in: separation x_i - x_j, radii, masses, velocities, spring, pair material. Every lane array
-  // starts on a 64-byte boundary: with one int in front of them they sat 8 bytes off, and the
-  // compiler peeled three lanes of every pass into scalar and 2-lane code to reach alignment
-  // (40 % of the kernel's samples were in that code)
+  // starts on a 64-byte boundary, so that no pass peels lanes into narrower code to reach alignment
+  // (docs/performance.md, 2026-12-22).
   alignas(64) double dx[kPairBatchSize], dy[kPairBatchSize], dz[kPairBatchSize], dist2[kPairBatchSize];
   double ri[kPairBatchSize], rj[kPairBatchSize], mi[kPairBatchSize], mj[kPairBatchSize];
   double vix[kPairBatchSize], viy[kPairBatchSize], viz[kPairBatchSize], wix[kPairBatchSize], wiy[kPairBatchSize], wiz[kPairBatchSize];
@@ -39,9 +38,7 @@ static_assert(offsetof(PairBatch, dx) % 64 == 0 && sizeof(double) * kPairBatchSi
 // Evaluates lanes [0, count): forces, torques and updated springs. Uses AVX-512 (8 lanes per
 // instruction) where the CPU has it, else AVX2 (4 lanes), else SSE2 (2 lanes); all perform the
 // same IEEE operations in the same order (no FMA contraction), so the results are bitwise the same.
-// (AVX-512 had been measured 8-13 % slower than AVX2 on this project's AMD EPYC, while the lane
-// arrays sat 8 bytes off their alignment and every pass peeled up to 7 of its 16 lanes into
-// narrower code; aligned, it is 12 % faster on the 30,000-sphere granular bed, 2026-12-22.)
+// AVX-512 comes first because, with the lanes aligned, it measured fastest (docs/performance.md, 2026-12-22).
 void evaluatePairBatch(PairBatch& batch, double dt);
 // The three builds, for tests; the AVX2 one may only be called when cpuHasAvx2(), the AVX-512 one
 // only when cpuHasAvx512() (ice/cpu_features.h).

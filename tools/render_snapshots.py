@@ -4,14 +4,19 @@
 
 usage: tools/render_snapshots.py RUN_DIR [--snapshots last|all|K,K,...] [--views side,front,top]
                                  [--combined] [--out DIR] [--movie FILE.mp4] [--fps N] [--dpi N]
+                                 [--hull-opacity A]
 
 Reads RUN_DIR/scene.pvd and the .vtm blocks it lists (particles, hull, mooring, breaks) with its own
 reader of IceBond's binary VTK XML (numpy only). Draws with matplotlib (Agg) as orthographic
 projections: each particle is a disc of its radius, coloured by its piece (the connected component over
 intact bonds; the largest piece, the unbroken sheet, in pale ice blue, the broken floes in distinct
-colours), painted far to near; the hull is translucent (its faces turned to the viewer, shaded); the
-waterline z = 0 is drawn in the side and front views and the hull's waterline in the top view; mooring
-lines in grey; bonds broken since the previous snapshot as red dots.
+colours), painted far to near; the hull is shaded (its faces turned to the viewer, painted far to near),
+opaque in the top view (the deck hides the ice under it, as it does physically) and translucent in the
+side and front views (--hull-opacity sets one opacity for all views). Particles and breaks that the hull
+hides (a hull face lies between them and the viewer) are drawn beneath the hull, the others over it. The
+waterline z = 0 is drawn in the side and front views and the hull's waterline in the top view (dashed:
+it lies under the deck); mooring lines in grey; bonds broken since the previous snapshot as red dots.
+A legend below the views says what each colour is.
 
 Why matplotlib and not VTK's offscreen renderer: Debian's python3-vtk9 is built for X11 (GLX) without
 OSMesa or EGL, so without a display it cannot open a render window; matplotlib's Agg needs none and
@@ -138,6 +143,17 @@ VIEWS = {
 LABELS = {0: "x [m]", 1: "y [m]", 2: "z [m]"}
 
 
+# the colours, shared by the pictures and their legend
+SHEET_RGBA = (0.80, 0.90, 0.97, 1.0)
+HULL_RGB = (0.62, 0.48, 0.34)
+WATER_RGB = (0.1, 0.3, 0.8)
+MOORING_RGB = (0.35, 0.35, 0.35)
+BREAK_RGB = (0.85, 0.1, 0.1)
+# the default hull opacity per view: the top view looks down on the deck, which hides the ice under it;
+# in the side and front views a translucent hull shows the ice behind it
+HULL_OPACITY = {"side": 0.4, "front": 0.4, "top": 1.0}
+
+
 def piece_colours(piece_ids):
     """The largest piece pale ice blue, the others from a qualitative map by id."""
     import matplotlib
@@ -150,13 +166,83 @@ def piece_colours(piece_ids):
     cmap = matplotlib.colormaps["tab20"]
     # a fixed hash of the id, so a floe keeps its colour from frame to frame
     colours[:] = cmap(((ids * 2654435761) % 2**32 % 20) / 19.0)
-    colours[ids == largest] = (0.80, 0.90, 0.97, 1.0)
+    colours[ids == largest] = SHEET_RGBA
     return colours
 
 
+def hull_faces(hull, view):
+    """The hull's faces turned to the viewer, painted far to near: (2-D polygons in the view's axes, 3-D
+    vertices, shades, each face's farthest depth towards the viewer). Far to near matters where the hull
+    overlaps itself (the deck over the cone)."""
+    h, v, d, sign = VIEWS[view]
+    mirror = -1.0 if view == "front" else 1.0
+    p = hull["points"]
+    viewer = np.zeros(3)
+    viewer[d] = -sign  # direction towards the viewer
+    light = viewer + np.array([0.3, -0.3, 0.6])
+    light /= np.linalg.norm(light)
+    faces, solid, shades, nearness, farthest = [], [], [], [], []
+    for idx in polygons(hull):
+        q = p[idx]
+        n = np.cross(q[1] - q[0], q[2] - q[0])
+        nn = np.linalg.norm(n)
+        if nn == 0 or np.dot(n, viewer) <= 0:
+            continue
+        faces.append(np.c_[mirror * q[:, h], q[:, v]])
+        solid.append(q)
+        shades.append(0.45 + 0.55 * max(0.0, float(np.dot(n / nn, light))))
+        nearness.append(float(np.mean(-sign * q[:, d])))
+        farthest.append(float(np.min(-sign * q[:, d])))
+    order = np.argsort(nearness, kind="stable")  # far first
+    return ([faces[i] for i in order], [solid[i] for i in order], np.array(shades)[order],
+            np.array(farthest)[order])
+
+
+def hidden_by_hull(points, solid_faces, view, chunk=4096):
+    """For each point, whether a hull face lies between it and the viewer (orthographic projection): the
+    point's projection falls inside the projected face and the face is nearer there. Faces are fanned into
+    triangles; edge-on ones are skipped (a closed surface has a face turned to the viewer in front)."""
+    h, v, d, sign = VIEWS[view]
+    pts = np.asarray(points, dtype=float)
+    hidden = np.zeros(len(pts), dtype=bool)
+    if not len(pts) or not solid_faces:
+        return hidden
+    tris = []
+    for q in solid_faces:
+        for k in range(1, len(q) - 1):
+            tris.append((q[0], q[k], q[k + 1]))
+    t = np.array(tris)                              # (T, 3 vertices, 3 coordinates)
+    a, b, c = t[:, 0], t[:, 1], t[:, 2]
+    e1 = np.c_[b[:, h] - a[:, h], b[:, v] - a[:, v]]
+    e2 = np.c_[c[:, h] - a[:, h], c[:, v] - a[:, v]]
+    den = e1[:, 0] * e2[:, 1] - e2[:, 0] * e1[:, 1]
+    keep = np.abs(den) > 1e-12 * (np.abs(e1).max(axis=1) * np.abs(e2).max(axis=1) + 1e-300)
+    if not keep.any():
+        return hidden
+    a, e1, e2, den = a[keep], e1[keep], e2[keep], den[keep]
+    na = -sign * a[:, d]
+    dn1 = -sign * (b[keep][:, d] - a[:, d])
+    dn2 = -sign * (c[keep][:, d] - a[:, d])
+    # only points inside the projected hull's bounding box can be hidden
+    lo = t[keep].reshape(-1, 3).min(axis=0)
+    hi = t[keep].reshape(-1, 3).max(axis=0)
+    cand = np.nonzero((pts[:, h] >= lo[h]) & (pts[:, h] <= hi[h]) & (pts[:, v] >= lo[v]) & (pts[:, v] <= hi[v]))[0]
+    for s in range(0, len(cand), chunk):
+        idx = cand[s:s + chunk]
+        px = pts[idx, h][:, None] - a[None, :, h]
+        py = pts[idx, v][:, None] - a[None, :, v]
+        l1 = (px * e2[None, :, 1] - e2[None, :, 0] * py) / den[None, :]
+        l2 = (e1[None, :, 0] * py - px * e1[None, :, 1]) / den[None, :]
+        inside = (l1 >= 0) & (l2 >= 0) & (l1 + l2 <= 1)
+        near_face = na[None, :] + l1 * dn1[None, :] + l2 * dn2[None, :]
+        hidden[idx] = np.any(inside & (near_face > (-sign * pts[idx, d])[:, None]), axis=1)
+    return hidden
+
+
 def _hull_layer(faces, rgb, xlim, ylim, pixels=900):
-    """The hull's faces drawn opaque off screen, returned as an RGBA image whose alpha is the coverage: shown
-    with one opacity, the translucent hull has no darker seams where its triangles overlap."""
+    """The hull's faces drawn opaque off screen in the given order, returned as an RGBA image whose alpha is
+    the coverage: shown with one opacity, the translucent hull has no darker seams where its triangles
+    overlap."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.collections import PolyCollection
     from matplotlib.figure import Figure
@@ -175,15 +261,53 @@ def _hull_layer(faces, rgb, xlim, ylim, pixels=900):
     return np.asarray(canvas.buffer_rgba()).astype(float) / 255.0
 
 
-def draw_view(ax, blocks, view, extent=None, show_breaks=True, hull_opacity=0.4):
-    """One view into ax; extent (lo, hi) defaults to view_extent(blocks, view)."""
+# z-orders: mooring lines, hidden particles, hidden breaks, the hull, visible particles, the hull faces
+# nearer than all ice, the hull's waterline, visible breaks
+Z_MOORING, Z_HIDDEN, Z_HIDDEN_BREAKS, Z_HULL, Z_VISIBLE, Z_HULL_OVER, Z_HULL_WATERLINE, Z_BREAKS = \
+    1, 2, 2.5, 3, 4, 4.5, 5, 6
+
+
+def _chain(segs, tol=1e-6):
+    """Two-point segments joined end to end into polylines (so that a dash pattern runs along the curve)."""
+    left = [np.asarray(s, dtype=float) for s in segs]
+    out = []
+    while left:
+        line = list(left.pop())
+        grown = True
+        while grown and left:
+            grown = False
+            for i, s in enumerate(left):
+                if np.allclose(s[0], line[-1], atol=tol):
+                    line.append(s[1])
+                elif np.allclose(s[1], line[-1], atol=tol):
+                    line.append(s[0])
+                elif np.allclose(s[1], line[0], atol=tol):
+                    line.insert(0, s[0])
+                elif np.allclose(s[0], line[0], atol=tol):
+                    line.insert(0, s[1])
+                else:
+                    continue
+                left.pop(i)
+                grown = True
+                break
+        out.append(np.array(line))
+    return out
+
+
+def draw_view(ax, blocks, view, extent=None, show_breaks=True, hull_opacity=None):
+    """One view into ax; extent (lo, hi) defaults to view_extent(blocks, view); hull_opacity defaults to
+    HULL_OPACITY[view]. Returns which particles the hull hides (a bool per particle)."""
     from matplotlib.collections import EllipseCollection, LineCollection
     h, v, d, sign = VIEWS[view]
     mirror = -1.0 if view == "front" else 1.0  # the front view looks along +x: +y appears to the left
+    if hull_opacity is None:
+        hull_opacity = HULL_OPACITY[view]
     parts = blocks.get("particles")
     hull = blocks.get("hull")
     if parts is not None and not len(parts["points"]):
         parts = None
+    if hull is not None and not len(hull["points"]):
+        hull = None
 
     # the limits first: the hull layer is rasterised to them
     lo, hi = extent if extent is not None else view_extent(blocks, view)
@@ -191,59 +315,53 @@ def draw_view(ax, blocks, view, extent=None, show_breaks=True, hull_opacity=0.4)
     pad = 0.03 * max(hi[h] - lo[h], hi[v] - lo[v])
     xlim, ylim = (hx[0] - pad, hx[1] + pad), (lo[v] - pad, hi[v] + pad)
 
-    depth_split = 0.0
-    if hull is not None and len(hull["points"]):
-        depth_split = 0.5 * (hull["points"][:, d].min() + hull["points"][:, d].max())
+    faces, solid, shades, farthest = hull_faces(hull, view) if hull is not None else ([], [], np.zeros(0), np.zeros(0))
+    # faces wholly nearer the viewer than every particle (the deck seen from above) are painted over the
+    # visible particles too, so that the deck's edge also hides the parts of discs that reach under it
+    over = np.zeros(len(faces), dtype=bool)
+    if parts is not None and len(faces):
+        over = farthest > float(np.max(-sign * parts["points"][:, d] + parts["point_data"]["radius_m"]))
 
+    hidden = np.zeros(0, dtype=bool)
     if parts is not None:
         pid = parts["point_data"].get("piece_id")
-        colours = piece_colours(pid) if pid is not None else np.tile((0.8, 0.9, 0.97, 1.0), (len(parts["points"]), 1))
+        colours = piece_colours(pid) if pid is not None else np.tile(SHEET_RGBA, (len(parts["points"]), 1))
         # outlines only where a particle is several pixels wide (else they drown its colour)
         axes_px = ax.figure.get_figwidth() * ax.figure.dpi * ax.get_position().width
         pixels = 2 * float(np.median(parts["point_data"]["radius_m"])) * axes_px / (xlim[1] - xlim[0])
 
-    def particles_layer(mask, zorder):
-        if parts is None or not mask.any():
-            return
-        x = parts["points"][mask]
-        order = np.argsort(-sign * x[:, d])  # far first
-        x = x[order]
-        r = parts["point_data"]["radius_m"][mask][order]
-        ec = EllipseCollection(2 * r, 2 * r, np.zeros(len(r)), units="xy", offsets=np.c_[mirror * x[:, h], x[:, v]],
-                               offset_transform=ax.transData, facecolors=colours[mask][order],
-                               edgecolors=(0.25, 0.35, 0.45, 0.6), linewidths=0.2 if pixels > 6 else 0.0, zorder=zorder)
-        ax.add_collection(ec)
+        def particles_layer(mask, zorder):
+            if not mask.any():
+                return
+            x = parts["points"][mask]
+            order = np.argsort(-sign * x[:, d])  # far first
+            x = x[order]
+            r = parts["point_data"]["radius_m"][mask][order]
+            ec = EllipseCollection(2 * r, 2 * r, np.zeros(len(r)), units="xy",
+                                   offsets=np.c_[mirror * x[:, h], x[:, v]], offset_transform=ax.transData,
+                                   facecolors=colours[mask][order], edgecolors=(0.25, 0.35, 0.45, 0.6),
+                                   linewidths=0.2 if pixels > 6 else 0.0, zorder=zorder)
+            ec.set_gid("particles_hidden" if zorder == Z_HIDDEN else "particles_visible")
+            ax.add_collection(ec)
 
-    if parts is not None:
-        behind = sign * (parts["points"][:, d] - depth_split) > 0
-        particles_layer(behind, 2)
-        particles_layer(~behind, 4)
+        hidden = hidden_by_hull(parts["points"], solid, view)
+        particles_layer(hidden, Z_HIDDEN)
+        particles_layer(~hidden, Z_VISIBLE)
 
     if hull is not None:
-        p = hull["points"]
-        polys = polygons(hull)
-        viewer = np.zeros(3)
-        viewer[d] = -sign  # direction towards the viewer
-        light = viewer + np.array([0.3, -0.3, 0.6])
-        light /= np.linalg.norm(light)
-        faces, shades = [], []
-        for idx in polys:
-            q = p[idx]
-            n = np.cross(q[1] - q[0], q[2] - q[0])
-            nn = np.linalg.norm(n)
-            if nn == 0 or np.dot(n, viewer) <= 0:
+        rgb = np.c_[HULL_RGB[0] * shades, HULL_RGB[1] * shades, HULL_RGB[2] * shades]
+        for layer, zorder, gid in ((~over, Z_HULL, "hull"), (over, Z_HULL_OVER, "hull_over_ice")):
+            if not layer.any():
                 continue
-            faces.append(np.c_[mirror * q[:, h], q[:, v]])
-            shades.append(0.45 + 0.55 * max(0.0, float(np.dot(n / nn, light))))
-        if faces:
-            s = np.array(shades)
-            img = _hull_layer(faces, np.c_[0.62 * s, 0.48 * s, 0.34 * s], xlim, ylim)
+            img = _hull_layer([f for f, keep in zip(faces, layer) if keep], rgb[layer], xlim, ylim)
             img[..., 3] *= hull_opacity
-            ax.imshow(img, extent=(xlim[0], xlim[1], ylim[0], ylim[1]), origin="upper", interpolation="bilinear",
-                      zorder=3)
+            im = ax.imshow(img, extent=(xlim[0], xlim[1], ylim[0], ylim[1]), origin="upper", interpolation="bilinear",
+                           zorder=zorder)
+            im.set_gid(gid)
         # the hull's waterline: where its faces cross z = 0
+        p = hull["points"]
         segs = []
-        for idx in polys:
+        for idx in polygons(hull):
             q = p[idx]
             z = q[:, 2]
             cut = []
@@ -255,20 +373,25 @@ def draw_view(ax, blocks, view, extent=None, show_breaks=True, hull_opacity=0.4)
             if len(cut) == 2:
                 segs.append([(mirror * cut[0][h], cut[0][v]), (mirror * cut[1][h], cut[1][v])])
         if segs and view == "top":
-            ax.add_collection(LineCollection(segs, colors=(0.1, 0.3, 0.8), linewidths=1.2, zorder=5))
+            # under the deck: drawn over it as a dashed (hidden) line, for reference
+            ax.add_collection(LineCollection(_chain(segs), colors=WATER_RGB, linewidths=1.0, linestyles=(0, (4, 3)),
+                                             zorder=Z_HULL_WATERLINE))
 
     if view != "top":
-        ax.axhline(0.0, color=(0.1, 0.3, 0.8), linewidth=0.8, zorder=1.5, label="waterline z = 0")
+        ax.axhline(0.0, color=WATER_RGB, linewidth=0.8, zorder=1.5)
 
     moor = blocks.get("mooring")
     if moor is not None:
         lines = [np.c_[mirror * moor["points"][i][:, h], moor["points"][i][:, v]] for i in polylines(moor)]
-        ax.add_collection(LineCollection(lines, colors=(0.35, 0.35, 0.35), linewidths=0.8, zorder=1))
+        ax.add_collection(LineCollection(lines, colors=MOORING_RGB, linewidths=0.8, zorder=Z_MOORING))
 
     br = blocks.get("breaks")
     if show_breaks and br is not None and len(br["points"]):
         q = br["points"]
-        ax.plot(mirror * q[:, h], q[:, v], ".", color=(0.85, 0.1, 0.1), markersize=1.5, zorder=6)
+        gone = hidden_by_hull(q, solid, view)
+        for mask, z in ((gone, Z_HIDDEN_BREAKS), (~gone, Z_BREAKS)):
+            if mask.any():
+                ax.plot(mirror * q[mask, h], q[mask, v], ".", color=BREAK_RGB, markersize=1.5, zorder=z)
 
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
@@ -276,6 +399,64 @@ def draw_view(ax, blocks, view, extent=None, show_breaks=True, hull_opacity=0.4)
     ax.set_xlabel(("-" if mirror < 0 else "") + LABELS[h])
     ax.set_ylabel(LABELS[v])
     ax.set_title(view)
+    return hidden
+
+
+def legend_entries(views, hull_opacity=None):
+    """(handles, labels) saying what each colour is, for a figure showing the given views."""
+    import matplotlib
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    cmap = matplotlib.colormaps["tab20"]
+    floes = tuple(Patch(facecolor=cmap(k / 19.0), edgecolor="none") for k in (2, 6, 12, 16))
+    opacities = sorted({HULL_OPACITY[v] if hull_opacity is None else hull_opacity for v in views})
+    hull_label = "hull" + (" (translucent in the side and front views)" if len(opacities) > 1
+                           else " (translucent)" if opacities[0] < 1 else "")
+    entries = [
+        (Patch(facecolor=SHEET_RGBA, edgecolor=(0.25, 0.35, 0.45, 0.6), linewidth=0.5),
+         "unbroken sheet (the largest bonded piece)"),
+        (floes, "floes broken off (one colour each)"),
+        (Line2D([], [], ls="none", marker="o", markersize=3, color=BREAK_RGB), "bonds broken since the last snapshot"),
+        (Line2D([], [], color=MOORING_RGB, lw=1.0), "mooring lines"),
+        (Patch(facecolor=HULL_RGB, alpha=max(0.4, opacities[-1]), edgecolor="none"), hull_label),
+    ]
+    if any(v != "top" for v in views):
+        entries.append((Line2D([], [], color=WATER_RGB, lw=1.0), "waterline z = 0"))
+    if "top" in views:
+        entries.append((Line2D([], [], color=WATER_RGB, lw=1.0, ls=(0, (4, 3))), "hull waterline (top view: under the deck)"))
+    return [e[0] for e in entries], [e[1] for e in entries]
+
+
+def add_legend(owner, views, ncol, hull_opacity=None):
+    """The legend below the views (outside them, so that it covers no ice): owner is the figure (below all
+    its views) or one axes (below its x label)."""
+    from matplotlib.axes import Axes
+    from matplotlib.legend_handler import HandlerTuple
+    handles, labels = legend_entries(views, hull_opacity)
+    where = dict(loc="upper center", bbox_to_anchor=(0.5, -0.09)) if isinstance(owner, Axes) else dict(loc="lower center")
+    return owner.legend(handles, labels, ncol=ncol, fontsize=8, frameon=False,
+                        handler_map={tuple: HandlerTuple(ndivide=None, pad=0)}, **where)
+
+
+def snapshot_figure(blocks, time, views, combined, hull_opacity=None):
+    """The figure of one snapshot: the three views side by side (combined), or the one view in views."""
+    import matplotlib.pyplot as plt
+    if combined:
+        fig, axes = plt.subplots(1, 3, figsize=(18, 6.2), gridspec_kw={"width_ratios": [1.6, 1.0, 1.6]})
+        shown = ["side", "front", "top"]
+        for ax, view in zip(axes, shown):
+            draw_view(ax, blocks, view, hull_opacity=hull_opacity)
+        fig.suptitle(f"t = {time:.3f} s")
+        add_legend(fig, shown, ncol=4, hull_opacity=hull_opacity)
+        fig.tight_layout(rect=(0, 0.09, 1, 1))
+        return fig
+    (view,) = views
+    fig, ax = plt.subplots(figsize=(9, 8) if view == "top" else (12, 5.2))
+    draw_view(ax, blocks, view, hull_opacity=hull_opacity)
+    ax.set_title(f"{view} view, t = {time:.3f} s")
+    add_legend(ax, [view], ncol=3, hull_opacity=hull_opacity)
+    fig.tight_layout()
+    return fig
 
 
 def view_extent(blocks, view):
@@ -292,7 +473,7 @@ def view_extent(blocks, view):
     return lo, hi
 
 
-def render(run_dir, indices, views, out_dir, dpi, movie=None, fps=4, combined=False):
+def render(run_dir, indices, views, out_dir, dpi, movie=None, fps=4, combined=False, hull_opacity=None):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -315,11 +496,7 @@ def render(run_dir, indices, views, out_dir, dpi, movie=None, fps=4, combined=Fa
         time, vtm = series[k]
         blocks = read_multiblock(vtm)
         if movie or combined:
-            fig, axes = plt.subplots(1, 3, figsize=(18, 5.5), gridspec_kw={"width_ratios": [1.6, 1.0, 1.6]})
-            for ax, view in zip(axes, ["side", "front", "top"]):
-                draw_view(ax, blocks, view)
-            fig.suptitle(f"t = {time:.3f} s")
-            fig.tight_layout()
+            fig = snapshot_figure(blocks, time, ["side", "front", "top"], True, hull_opacity)
             png = os.path.join(frames_dir, f"frame_{n:06d}.png") if movie else os.path.join(out_dir, f"snapshot_{k:06d}_views.png")
             fig.savefig(png, dpi=dpi)
             plt.close(fig)
@@ -330,10 +507,7 @@ def render(run_dir, indices, views, out_dir, dpi, movie=None, fps=4, combined=Fa
                 print(f"[render] {png}", file=sys.stderr, flush=True)
             continue
         for view in views:
-            fig, ax = plt.subplots(figsize=(10, 6) if view == "top" else (12, 4.5))
-            draw_view(ax, blocks, view)
-            ax.set_title(f"{view} view, t = {time:.3f} s")
-            fig.tight_layout()
+            fig = snapshot_figure(blocks, time, [view], False, hull_opacity)
             png = os.path.join(out_dir, f"snapshot_{k:06d}_{view}.png")
             fig.savefig(png, dpi=dpi)
             plt.close(fig)
@@ -362,6 +536,8 @@ def main():
     ap.add_argument("--fps", type=int, default=4)
     ap.add_argument("--combined", action="store_true", help="one PNG per snapshot with the three views side by side")
     ap.add_argument("--dpi", type=int, default=110)
+    ap.add_argument("--hull-opacity", type=float, default=None,
+                    help="one hull opacity in [0, 1] for every view (default: 1 in the top view, 0.4 in the others)")
     a = ap.parse_args()
     views = a.views.split(",")
     bad = [v for v in views if v not in VIEWS]
@@ -369,10 +545,12 @@ def main():
         sys.exit(f"--views: unknown {bad}; choose from {sorted(VIEWS)}")
     if a.fps < 1 or a.dpi < 20:
         sys.exit("--fps must be >= 1 and --dpi >= 20")
+    if a.hull_opacity is not None and not 0.0 <= a.hull_opacity <= 1.0:
+        sys.exit(f"--hull-opacity {a.hull_opacity}: must be in [0, 1]")
     if not os.path.isfile(os.path.join(a.run_dir, "scene.pvd")):
         sys.exit(f"{a.run_dir}: no scene.pvd (a spar-ice run with --vtk-every N writes one)")
     render(a.run_dir, "all" if a.movie and a.snapshots == "last" else a.snapshots, views,
-           a.out or os.path.join(a.run_dir, "pictures"), a.dpi, a.movie, a.fps, a.combined)
+           a.out or os.path.join(a.run_dir, "pictures"), a.dpi, a.movie, a.fps, a.combined, a.hull_opacity)
 
 
 if __name__ == "__main__":

@@ -8,7 +8,13 @@
      independently (breadth-first search over the bonds block), and both ends of a bond share an id;
   4. the mooring block has one polyline per line, with tensions between the catenary's extremes;
   5. the render script writes three non-blank PNGs (pixel variance and coloured pixels above what an empty
-     figure with axes has) and an MP4 that shows progress.
+     figure with axes has) and an MP4 that shows progress;
+  6. the pictures say what their colours are: a legend with the sheet, the floes, the breaks, the mooring
+     lines, the hull and the waterline;
+  7. the hull hides what is behind it: in the top view the particles drawn beneath the opaque hull are
+     exactly those under the deck (closer to the hull axis than the deck's radius, found here from the
+     floater file's profile), the hull is painted over them, and in pixels a particle under the deck shows
+     the deck's colour while one beside it shows its own (and shows through with --hull-opacity 0).
 
 usage: tools/test_snapshots.py ICEBOND_BINARY [WORK_DIR]
 """
@@ -79,6 +85,91 @@ def components(n, edges):
                     seen[w] = True
                     queue.append(w)
     return count
+
+
+def profile_stations(ini):
+    text = open(ini).read()
+    m = re.search(r"^profile\s*=\s*(.+)$", text, re.M)
+    return [tuple(float(v) for v in p.split()) for p in m.group(1).split("#")[0].split(",")]
+
+
+def check_legend_and_occlusion(blocks):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    # 6. the legend, in the combined figure and in each single view
+    for views, combined in ((["side", "front", "top"], True), (["side"], False), (["top"], False)):
+        fig = rs.snapshot_figure(blocks, 0.1, views, combined)
+        legends = list(fig.legends) + [ax.get_legend() for ax in fig.axes if ax.get_legend() is not None]
+        labels = [t.get_text() for lg in legends for t in lg.get_texts()]
+        wanted = {"sheet": "unbroken sheet", "floes": "floes", "breaks": "bonds broken", "lines": "mooring lines",
+                  "hull": "hull", "waterline": "waterline"}
+        missing = [k for k, w in wanted.items() if not any(w in lab for lab in labels)]
+        check(len(legends) == 1 and not missing,
+              f"{'combined' if combined else views[0]} figure: one legend, naming {sorted(wanted)} "
+              f"(labels {labels}; missing {missing})")
+        plt.close(fig)
+
+    # 7a. the top view's z-order against the geometry: hidden = under the deck
+    stations = profile_stations(os.path.join(HERE, "..", "floaters", "arctic_spar", "arctic_spar.ini"))
+    hull_pts, parts = blocks["hull"]["points"], blocks["particles"]
+    axis_xy = 0.5 * (hull_pts[:, :2].min(axis=0) + hull_pts[:, :2].max(axis=0))
+    z_top = hull_pts[:, 2].max()
+    # the largest radius of the hull above each particle (the profile's stations, placed at the hull's pose
+    # by its top; the deck is above the whole sheet, so this is the deck's radius for every particle)
+    z_offset = z_top - stations[-1][0]
+    pz = parts["points"][:, 2]
+    r_above = np.array([max(r for z, r in stations if z + z_offset >= zp) for zp in pz])
+    rho = np.hypot(*(parts["points"][:, :2] - axis_xy).T)
+    fig, ax = plt.subplots(figsize=(8, 8))
+    drawn_hidden = rs.draw_view(ax, blocks, "top")
+    arts = {a.get_gid(): a for a in ax.get_children() if a.get_gid()}
+    # the 96-gon lies between the inscribed and the circumscribed circle of the profile's radius
+    clear_in = rho < r_above * np.cos(np.pi / 96) - 1e-3
+    clear_out = rho > r_above + 1e-3
+    under = int(clear_in.sum())
+    check(under > 0, f"the tiny run has {under} of its {len(rho)} particles under the deck "
+          f"({int(clear_out.sum())} beside it)")
+    hidden_coll, visible_coll = arts.get("particles_hidden"), arts.get("particles_visible")
+    wrong = int((drawn_hidden & clear_out).sum() + (~drawn_hidden & clear_in).sum())
+    n_coll = len(hidden_coll.get_offsets()) if hidden_coll is not None else 0
+    check(n_coll == int(drawn_hidden.sum()) and wrong == 0,
+          f"top view: the {n_coll} particles drawn beneath the hull are those under the deck ({wrong} wrong)")
+    hull_z = min(a.get_zorder() for g, a in arts.items() if g.startswith("hull"))
+    check(hidden_coll is not None and hidden_coll.get_zorder() < hull_z
+          and (visible_coll is None or visible_coll.get_zorder() > hull_z),
+          "top view: the hull is painted over the hidden particles and under the visible ones")
+    hull_alpha = max(float(a.get_array()[..., 3].max()) for g, a in arts.items() if g.startswith("hull"))
+    check(hull_alpha > 0.99, f"top view: the hull is opaque (alpha {hull_alpha:.2f})")
+    plt.close(fig)
+
+    # 7b. in pixels: one particle under the deck, one beside it
+    r_deck = stations[-1][1]
+    z_ice = 0.0
+    fake = {
+        "hull": blocks["hull"],
+        "particles": {"points": np.array([[axis_xy[0], axis_xy[1], z_ice],
+                                          [axis_xy[0] - r_deck - 6.0, axis_xy[1], z_ice]]),
+                      "point_data": {"radius_m": np.array([3.0, 3.0]), "piece_id": np.array([0, 0])}},
+    }
+    for opacity, under_shows in ((None, "deck"), (0.0, "ice")):
+        fig, ax = plt.subplots(figsize=(6, 6), dpi=80)
+        rs.draw_view(ax, fake, "top", hull_opacity=opacity)
+        fig.canvas.draw()
+        img = np.asarray(fig.canvas.buffer_rgba())[..., :3].astype(float) / 255.0
+        colour = []
+        for x, y in fake["particles"]["points"][:, :2]:
+            px, py = ax.transData.transform((x, y))
+            colour.append(img[int(round(img.shape[0] - py)), int(round(px))])
+        plt.close(fig)
+        sheet = np.array(rs.SHEET_RGBA[:3])
+        deck_like = colour[0][0] > colour[0][2] + 0.15  # brown: red well above blue; the ice is blue-white
+        under_ok = deck_like if under_shows == "deck" else np.abs(colour[0] - sheet).max() < 0.05
+        beside_ok = np.abs(colour[1] - sheet).max() < 0.05
+        check(under_ok and beside_ok,
+              f"top view, hull opacity {'default' if opacity is None else opacity}: the particle under the deck "
+              f"shows {'the deck' if under_shows == 'deck' else 'through'} (RGB {np.round(colour[0], 2)}), the one "
+              f"beside it its own colour (RGB {np.round(colour[1], 2)})")
 
 
 def main():
@@ -182,6 +273,8 @@ def main():
             check(r.stderr.count("[render] frame") == len(series), "the movie shows progress, one line per frame")
     else:
         check(False, "ffmpeg is installed (scripts/deps.sh installs it)")
+    # 6. and 7. the legend and the deck's occlusion, on the last snapshot, in process
+    check_legend_and_occlusion(rs.read_multiblock(series[-1][1]))
     if failures:
         sys.exit(f"{len(failures)} check(s) failed")
     shutil.rmtree(work, ignore_errors=True)
