@@ -33,7 +33,7 @@ cases=(
   "impact-plane|--set mode=sphere-plane"
   "mooring|--set moordyn=$moordyn --set duration=2"
   "mooring-static|"
-  "mooring-surge-decay|--set duration=20"
+  "mooring-surge-decay|--set duration=500"
 )
 
 # drop the lines that time the machine: wall clock, speeds, progress
@@ -85,7 +85,7 @@ for threads in 1 2; do
       echo "$name ($threads thread(s)): DIFFERENT: ${differ[*]}"
       first="${differ[0]%% (*}"
       [ -f "$work/b/$name-t$threads/$first" ] && [ -f "$work/a/$name-t$threads/$first" ] &&
-        diff <(normalise "$work/a/$name-t$threads/$first") <(normalise "$work/b/$name-t$threads/$first") | head -6
+        { diff <(normalise "$work/a/$name-t$threads/$first") <(normalise "$work/b/$name-t$threads/$first") || true; } | head -6
     fi
   done
 done

@@ -7,11 +7,14 @@
 #include <fstream>
 #include <iomanip>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "mooring/arctic_spar_mooring.h"
 #include "mooring/moordyn_reader.h"
 #include "runtime/output.h"
 #include "runtime/scene_common.h"
+#include "runtime/stepped_scene.h"
 
 namespace icebond::scenes {
 namespace {
@@ -166,29 +169,95 @@ void declareDecay(Parameters& p) {
   p.positive("output-interval", 1.0, "s", "time-series sample interval");
 }
 
-int runDecay(const RunContext& ctx) {
-  const Parameters& p = ctx.params;
-  const ArcticSparMooringDesign d = mooring::designArcticSparMooring(readDesign(p));
-  const bool lumped = p.getText("model") == "lumped-mass";
-  const double x0 = p.getReal("initial-offset"), duration = p.getReal("duration"), dt = p.getReal("dt");
-  checkStepCount(duration, dt);
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation().x() = x0;
-  auto system = mooring::makeArcticSparMooring(
-      d, lumped ? mooring::MooringModel::LumpedMass : mooring::MooringModel::QuasiStaticCatenary, pose, 120.0);
-  const double mass = d.inputs.hullMass + d.inputs.surgeAddedMass();
-  // the mooring's surge force at rest balances nothing else here: subtract it so x = 0 is equilibrium
-  hydro::HullState zero;
-  zero.pose = Eigen::Isometry3d::Identity();
-  const double restForce = system->staticWrench(zero.pose)(0);
-  std::vector<std::string> cols = {"time_s", "surge_m", "surge_velocity_m_per_s", "mooring_Fx_N"};
-  for (const auto& c : system->columns()) cols.push_back(c);
-  CsvWriter csv(ctx.outDir / "timeseries.csv", cols);
-  double x = x0, v = 0, t = 0, nextSample = 0;
-  std::vector<double> upCrossings;
-  double previousX = x;
-  Progress progress(ctx.log, "mooring-surge-decay", duration, ctx.quiet);
-  auto stateOf = [](double time, double pos, double vel) {
+// A rigid surge mass M + A11 on the lines, integrated here by symplectic Euler; the lines sub-step
+// inside advance(). A stepped scene (runtime/stepped_scene.h): checkpoints, resume, SIGINT/SIGTERM.
+class SurgeDecayScene final : public SteppedScene {
+ public:
+  void build(const RunContext& ctx) override {
+    const Parameters& p = ctx.params;
+    m_outDir = ctx.outDir;
+    m_log = ctx.log;
+    m_modelName = p.getText("model");
+    m_design = mooring::designArcticSparMooring(readDesign(p));
+    m_lumped = m_modelName == "lumped-mass";
+    m_x = p.getReal("initial-offset");
+    m_duration = p.getReal("duration");
+    m_dt = p.getReal("dt");
+    m_interval = p.getReal("output-interval");
+    checkStepCount(m_duration, m_dt);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation().x() = m_x;
+    m_system = mooring::makeArcticSparMooring(
+        m_design, m_lumped ? mooring::MooringModel::LumpedMass : mooring::MooringModel::QuasiStaticCatenary, pose, 120.0);
+    m_mass = m_design.inputs.hullMass + m_design.inputs.surgeAddedMass();
+    // the mooring's surge force at rest balances nothing else here: subtract it so x = 0 is equilibrium
+    m_restForce = m_system->staticWrench(Eigen::Isometry3d::Identity())(0);
+    m_previousX = m_x;
+  }
+  void openOutputs(const RunContext&, bool append) override {
+    std::vector<std::string> cols = {"time_s", "surge_m", "surge_velocity_m_per_s", "mooring_Fx_N"};
+    for (const auto& c : m_system->columns()) cols.push_back(c);
+    m_csv.emplace(m_outDir / "timeseries.csv", cols, append);
+  }
+  double timeStep() const override { return m_dt; }
+  double duration() const override { return m_duration; }
+  double outputInterval() const override { return m_dt; }
+  double time() const override { return m_t; }
+  // The row of time t holds the force of the step that starts there (the force this integrator applies).
+  void step() override {
+    const hydro::HullState s0 = stateOf(m_t, m_x, m_v);
+    const double fx = m_system->wrench(s0)(0) - m_restForce;
+    if (m_t >= m_nextSample - 1e-9) {
+      m_row = {m_t, m_x, m_v, fx};
+      for (double value : m_system->values()) m_row.push_back(value);
+      m_csv->row(m_row);
+      m_nextSample += m_interval;
+    }
+    m_v += m_dt * fx / m_mass;  // symplectic Euler on the rigid surge mass
+    m_x += m_dt * m_v;
+    m_t += m_dt;
+    m_system->advance(s0, stateOf(m_t, m_x, m_v), m_dt);
+    if (m_previousX < 0 && m_x >= 0) m_upCrossings.push_back(m_t - m_dt * m_x / (m_x - m_previousX));
+    m_previousX = m_x;
+  }
+  void record(long) override {}  // step() writes the rows
+  void checkHealth() const override {
+    if (!std::isfinite(m_x) || !std::isfinite(m_v))
+      throw std::runtime_error("mooring-surge-decay: the surge went non-finite at t = " + std::to_string(m_t) +
+                               " s (lower 'dt')");
+  }
+  std::vector<std::filesystem::path> growingOutputs() const override { return {m_outDir / "timeseries.csv"}; }
+  void flushOutputs() override {
+    if (m_csv) m_csv->flush();
+  }
+  void writeSummary(const RunContext&, bool complete) override;
+  // exit 4: fewer than 2 up-crossings, so no period was measured (the summary says so)
+  int completedExitCode() const override { return m_upCrossings.size() >= 2 ? 0 : 4; }
+  void saveState(StateWriter& out) const override {
+    out.tag("mooring-surge-decay");
+    out.write(m_dt);
+    m_system->saveState(out);
+    out.write(m_t);
+    out.write(m_x);
+    out.write(m_v);
+    out.write(m_nextSample);
+    out.write(m_previousX);
+    out.writeVector(m_upCrossings);
+  }
+  void loadState(StateReader& in) override {
+    in.expectTag("mooring-surge-decay");
+    if (in.read<double>() != m_dt) throw CheckpointError("checkpoint's time step differs from the rebuilt scene's");
+    m_system->loadState(in);
+    in.read(m_t);
+    in.read(m_x);
+    in.read(m_v);
+    in.read(m_nextSample);
+    in.read(m_previousX);
+    in.readVector(m_upCrossings);
+  }
+
+ private:
+  static hydro::HullState stateOf(double time, double pos, double vel) {
     hydro::HullState s;
     s.time = time;
     s.position(0) = pos;
@@ -196,49 +265,62 @@ int runDecay(const RunContext& ctx) {
     s.pose = Eigen::Isometry3d::Identity();
     s.pose.translation().x() = pos;
     return s;
-  };
-  while (t < duration - 1e-9) {
-    const auto s0 = stateOf(t, x, v);
-    const double fx = system->wrench(s0)(0) - restForce;
-    if (t >= nextSample - 1e-9) {
-      std::vector<double> row = {t, x, v, fx};
-      for (double value : system->values()) row.push_back(value);
-      csv.row(row);
-      nextSample += p.getReal("output-interval");
-      progress.update(t);
-    }
-    v += dt * fx / mass;  // symplectic Euler on the rigid surge mass
-    x += dt * v;
-    t += dt;
-    system->advance(s0, stateOf(t, x, v), dt);
-    if (previousX < 0 && x >= 0) upCrossings.push_back(t - dt * x / (x - previousX));
-    previousX = x;
   }
-  progress.finish(t);
-  if (lumped) {
-    CsvWriter nodes(ctx.outDir / "line_nodes_final.csv", {"line", "node", "x_m", "y_m", "z_m"});
-    for (int i = 0; i < system->lineCount(); ++i)
-      for (int n = 0; n < system->line(i).nodeCount(); ++n) {
-        const Eigen::Vector3d& r = system->line(i).nodePosition(n);
+  std::filesystem::path m_outDir;
+  std::ostream* m_log = nullptr;
+  std::string m_modelName;
+  ArcticSparMooringDesign m_design;
+  bool m_lumped = true;
+  std::unique_ptr<mooring::MooringSystem> m_system;
+  double m_mass = 0.0, m_restForce = 0.0, m_duration = 0.0, m_dt = 0.0, m_interval = 0.0;
+  double m_x = 0.0, m_v = 0.0, m_t = 0.0, m_nextSample = 0.0, m_previousX = 0.0;  // state (checkpointed)
+  std::vector<double> m_upCrossings, m_row;
+  std::optional<CsvWriter> m_csv;
+};
+
+void SurgeDecayScene::writeSummary(const RunContext&, bool complete) {
+  flushOutputs();
+  SummaryWriter sum(m_outDir / "summary.ini", "IceBond mooring-surge-decay: rigid surge mass on the Arctic Spar mooring");
+  if (!complete) {
+    sum.add("complete", std::string("false"), "stopped before 'duration'; no period is claimed");
+    sum.add("simulated_s", m_t);
+    return;
+  }
+  if (m_lumped) {
+    CsvWriter nodes(m_outDir / "line_nodes_final.csv", {"line", "node", "x_m", "y_m", "z_m"});
+    for (int i = 0; i < m_system->lineCount(); ++i)
+      for (int n = 0; n < m_system->line(i).nodeCount(); ++n) {
+        const Eigen::Vector3d& r = m_system->line(i).nodePosition(n);
         nodes.row({double(i + 1), double(n), r.x(), r.y(), r.z()});
       }
   }
-  double period = 0;
-  if (upCrossings.size() >= 2) period = (upCrossings.back() - upCrossings.front()) / (upCrossings.size() - 1);
-  SummaryWriter sum(ctx.outDir / "summary.ini", "IceBond mooring-surge-decay: rigid surge mass on the Arctic Spar mooring");
-  sum.add("model", p.getText("model"));
-  sum.add("surge_mass_kg", mass, "M + A11");
-  sum.add("surge_period_measured_s", period, "mean of zero up-crossing intervals");
-  sum.add("surge_period_design_s", d.surgePeriodEstimate, "2 pi sqrt((M + A11)/K11), catenary K11");
+  const bool measured = m_upCrossings.size() >= 2;
+  const double period = measured ? (m_upCrossings.back() - m_upCrossings.front()) / (m_upCrossings.size() - 1) : 0.0;
+  sum.add("model", m_modelName);
+  sum.add("surge_mass_kg", m_mass, "M + A11");
+  if (measured)
+    sum.add("surge_period_measured_s", period, "mean of zero up-crossing intervals");
+  else
+    sum.add("surge_period_measured_s", std::string("not measured"), "fewer than 2 up-crossings: run longer");
+  sum.add("surge_period_design_s", m_design.surgePeriodEstimate, "2 pi sqrt((M + A11)/K11), catenary K11");
   sum.add("surge_period_paper_s", 272.3, "Jang & Kim 2021 Table 2");
-  sum.add("final_amplitude_m", std::abs(x));
-  if (ctx.log) {
+  sum.add("final_amplitude_m", std::abs(m_x));
+  if (m_log) {
     char line[256];
-    std::snprintf(line, sizeof(line), "surge decay (%s): period %.2f s over %zu up-crossings (design %.2f s, paper 272.3 s)\n",
-                  p.getText("model").c_str(), period, upCrossings.size(), d.surgePeriodEstimate);
-    *ctx.log << line;
+    if (measured)
+      std::snprintf(line, sizeof(line), "surge decay (%s): period %.2f s over %zu up-crossings (design %.2f s, paper 272.3 s)\n",
+                    m_modelName.c_str(), period, m_upCrossings.size(), m_design.surgePeriodEstimate);
+    else
+      std::snprintf(line, sizeof(line), "surge decay (%s): %zu up-crossing(s) in %.6g s: no period measured; run longer "
+                    "(design period %.2f s)\n", m_modelName.c_str(), m_upCrossings.size(), m_duration,
+                    m_design.surgePeriodEstimate);
+    *m_log << line;
   }
-  return 0;
+}
+
+int runDecay(const RunContext& ctx) {
+  SurgeDecayScene scene;
+  return runSteppedScene(scene, ctx);
 }
 
 const SceneRegistrar kMooringStatic(SceneDefinition{
@@ -246,7 +328,7 @@ const SceneRegistrar kMooringStatic(SceneDefinition{
     declareStatic, runStatic});
 const SceneRegistrar kMooringDecay(SceneDefinition{
     "mooring-surge-decay", "surge-only free decay of M + A11 on the Arctic Spar mooring (dynamic or quasi-static lines)",
-    declareDecay, runDecay});
+    declareDecay, runDecay, [] { return std::unique_ptr<SteppedScene>(new SurgeDecayScene()); }});
 
 }  // namespace
 }  // namespace icebond::scenes

@@ -270,6 +270,13 @@ TEST(Checkpoint, EveryTimeSteppingSceneResumesBitwise) {
       {"granular-bed", "--vtk-every 2 --set particles=300 output-interval=0.005", 0.01, 0.02},
       // the design's strip theory (no BEM solve): about two heave periods of 24 s
       {"free-decay", "--set floater=design dof=heave offset=2", 30.0, 60.0},
+      // quasi-static lines: seconds; the half run measures no period yet (exit 4)
+      {"mooring-surge-decay", "--set model=quasi-static output-interval=5", 250.0, 500.0},
+      // lumped-mass lines under a ramped sinusoid, nodes on their own interval (not the samples')
+      {"mooring", "--set moordyn=" + std::string(ICEBOND_TEST_DATA_DIR) + "/mooring/three_line_chain.dat "
+                  "motion=sinusoid amplitude-surge=2 period-surge=10 phase-surge=30 ramp-time=2 output-interval=0.1 "
+                  "node-interval=0.25",
+       1.5, 3.0},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.scene);
@@ -286,7 +293,8 @@ TEST(Checkpoint, EveryTimeSteppingSceneResumesBitwise) {
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_EQ(fileText(whole / "timeseries.csv"), fileText(split / "timeseries.csv"));
     if (fs::exists(whole / "summary.ini")) EXPECT_EQ(fileText(whole / "summary.ini"), fileText(split / "summary.ini"));
-    if (fs::exists(whole / "particles.pvd")) EXPECT_EQ(fileText(whole / "particles.pvd"), fileText(split / "particles.pvd"));
+    for (const char* f : {"particles.pvd", "nodes.csv", "line_nodes_final.csv"})
+      if (fs::exists(whole / f)) EXPECT_EQ(fileText(whole / f), fileText(split / f)) << f;
     fs::remove_all(whole);
     fs::remove_all(split);
   }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "mooring/moordyn_reader.h"
@@ -138,4 +139,83 @@ TEST(MooringDriver, MotionFileWithoutHeaderKeepsItsFirstRow) {
   ASSERT_EQ(r.code, 0) << r.output;
   const std::vector<double> row = lastRow(d / "run" / "timeseries.csv");
   EXPECT_EQ(row[1], 2.0);  // surge [m]
+}
+
+namespace {
+// Every row of a CSV as numbers, by column name.
+std::map<std::string, std::vector<double>> columns(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream h(line);
+  for (std::string c; std::getline(h, c, ',');) names.push_back(c);
+  std::map<std::string, std::vector<double>> out;
+  while (std::getline(in, line)) {
+    std::stringstream s(line);
+    std::size_t k = 0;
+    for (std::string c; std::getline(s, c, ',') && k < names.size(); ++k) out[names[k]].push_back(std::stod(c));
+  }
+  return out;
+}
+double maxTensionIn(const std::map<std::string, std::vector<double>>& c, double from, double to) {
+  double m = 0.0;
+  for (const auto& [name, v] : c)
+    if (name.size() > 9 && name.compare(name.size() - 9, 9, "tension_N") == 0)
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (c.at("time_s")[i] >= from && c.at("time_s")[i] < to) m = std::max(m, v[i]);
+  return m;
+}
+}  // namespace
+
+// The sinusoid as documented: x(t) = r(t) A sin(2 pi t / T + phase), r = (1 - cos(pi t / ramp)) / 2 up to
+// ramp-time, then 1; every row to round-off. And what the ramp is for: lumped-mass lines started at full
+// velocity overshoot their steady maximum tension (by 88 % here); ramped over two periods, the start-up
+// excess is less than a third of that.
+TEST(MooringDriver, RampAndPhaseShapeTheSinusoid) {
+  const fs::path d = scratch("ramp");
+  const std::string motion = " --set moordyn=" + kChain + " motion=sinusoid amplitude-surge=3 period-surge=8 "
+                             "duration=48 node-interval=0 output-interval=0.05";
+  auto r = icebond::testing::runCli("run mooring --out " + (d / "ramped").string() + motion +
+                                    " phase-surge=30 ramp-time=16 -q");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto ramped = columns(d / "ramped" / "timeseries.csv");
+  const auto& t = ramped.at("time_s");
+  ASSERT_GT(t.size(), 900u);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double ramp = t[i] < 16 ? 0.5 * (1 - std::cos(M_PI * t[i] / 16)) : 1.0;
+    ASSERT_NEAR(ramped.at("surge_m")[i], ramp * 3 * std::sin(2 * M_PI * t[i] / 8 + M_PI / 6), 1e-9) << "t = " << t[i];
+  }
+  r = icebond::testing::runCli("run mooring --out " + (d / "sudden").string() + motion + " phase-surge=30 -q");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto sudden = columns(d / "sudden" / "timeseries.csv");
+  EXPECT_NEAR(sudden.at("surge_m")[0], 3 * std::sin(M_PI / 6), 1e-12) << "the phase sets the start";
+  const double steady = maxTensionIn(ramped, 32, 49), steadySudden = maxTensionIn(sudden, 32, 49);
+  EXPECT_NEAR(steady, steadySudden, 0.01 * steady) << "the same steady state either way";
+  const double excessSudden = maxTensionIn(sudden, 0, 16) / steady - 1, excessRamped = maxTensionIn(ramped, 0, 16) / steady - 1;
+  EXPECT_GT(excessSudden, 0.3);
+  EXPECT_LT(excessRamped, excessSudden / 3) << "ramped " << excessRamped << ", sudden " << excessSudden;
+  // ramp and phase belong to sinusoids
+  r = icebond::testing::runCli("run mooring --out " + (d / "bad").string() + " --set moordyn=" + kChain + " ramp-time=5");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("'ramp-time' needs motion=sinusoid"), std::string::npos) << r.output;
+}
+
+// A motion file's velocity holds to its last row: a file that ends at t = 4 s gives, in its last row, the
+// row of a longer file of the same straight-line motion (before: a central difference across the clamped
+// end halved the fairlead velocity there, and the lumped-mass tension was off).
+TEST(MooringDriver, MotionFileVelocityHoldsToTheLastRow) {
+  const fs::path d = scratch("motion_end");
+  std::ofstream(d / "short.csv") << "time_s,surge_m,sway_m,heave_m,roll_deg,pitch_deg,yaw_deg\n0,0,0,0,0,0,0\n4,2,0,0,0,0,0\n";
+  std::ofstream(d / "long.csv") << "time_s,surge_m,sway_m,heave_m,roll_deg,pitch_deg,yaw_deg\n0,0,0,0,0,0,0\n8,4,0,0,0,0,0\n";
+  for (const char* f : {"short", "long"}) {
+    const auto r = icebond::testing::runCli("run mooring --set moordyn=" + kChain + " motion=file motion-file=" +
+                                            (d / (std::string(f) + ".csv")).string() +
+                                            " duration=4 node-interval=0 output-interval=0.5 -q --out " + (d / f).string());
+    ASSERT_EQ(r.code, 0) << r.output;
+  }
+  const std::vector<double> a = lastRow(d / "short" / "timeseries.csv"), b = lastRow(d / "long" / "timeseries.csv");
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a[0], 4.0);
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], 1e-9 * (1 + std::abs(b[k]))) << "column " << k;
 }
