@@ -1,5 +1,7 @@
 #include "mooring/lumped_mass_line.h"
 
+#include <complex>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -186,21 +188,133 @@ void LumpedMassLine::computeForces() {
   m_forcesCurrent = true;
 }
 
+Eigen::Vector3d LumpedMassLine::acceleration(int i) const {
+  // mass matrix m I + rho V (Ca_n (I - q q^T) + Ca_t q q^T), inverted in closed form
+  const double volume = m_properties.crossSectionArea() * m_nodeLength[i];
+  const double rhoW = m_environment.waterDensity;
+  const double normalMass = m_nodeMass[i] + rhoW * volume * m_properties.normalAddedMassCoefficient;
+  const double tangentialMass = m_nodeMass[i] + rhoW * volume * m_properties.tangentialAddedMassCoefficient;
+  const Eigen::Vector3d& q = m_tangent[i];
+  const Eigen::Vector3d& f = m_force[i];
+  const double fq = f.dot(q);
+  return (f - fq * q) / normalMass + (fq / tangentialMass) * q;
+}
+
+const char* lineTimeSchemeName(LineTimeScheme scheme) {
+  switch (scheme) {
+    case LineTimeScheme::SymplecticEuler: return "symplectic Euler";
+    case LineTimeScheme::Euler: return "Euler";
+    case LineTimeScheme::Heun: return "Heun";
+    case LineTimeScheme::RK2: return "RK2";
+    case LineTimeScheme::RK4: return "RK4";
+  }
+  return "?";
+}
+
+void LumpedMassLine::setEndPath(LineEnd end, const Eigen::Vector3d& p0, const Eigen::Vector3d& v0,
+                                const Eigen::Vector3d& p1, const Eigen::Vector3d& v1) {
+  const int e = static_cast<int>(end);
+  m_pathStart[e][0] = p0;
+  m_pathStart[e][1] = v0;
+  m_pathEnd[e][0] = p1;
+  m_pathEnd[e][1] = v1;
+  m_hasPath[e] = true;
+  setEndKinematics(end, p0, v0);
+}
+
+void LumpedMassLine::evaluateStage(double h, int from, double c, int stage) {
+  for (int i = 0; i <= m_segmentCount; ++i) {
+    if (isIntegrated(i)) {
+      if (from >= 0) {
+        m_position[i] = m_x0[i] + h * m_kx[from][i];
+        m_velocity[i] = m_v0[i] + h * m_kv[from][i];
+      } else {
+        m_position[i] = m_x0[i];
+        m_velocity[i] = m_v0[i];
+      }
+    }
+  }
+  for (int e = 0; e < 2; ++e)
+    if (m_hasPath[e] && m_endCondition[e] == EndCondition::Kinematic) {
+      const int n = e == 0 ? 0 : m_segmentCount;
+      m_position[n] = m_pathStart[e][0] + c * (m_pathEnd[e][0] - m_pathStart[e][0]);
+      m_velocity[n] = m_pathStart[e][1] + c * (m_pathEnd[e][1] - m_pathStart[e][1]);
+    }
+  computeForces();
+  for (int i = 0; i <= m_segmentCount; ++i)
+    if (isIntegrated(i)) {
+      m_kx[stage][i] = m_velocity[i];
+      m_kv[stage][i] = acceleration(i);
+    }
+}
+
+void LumpedMassLine::stepRungeKutta(double dt) {
+  const int n = m_segmentCount;
+  if (m_x0.size() != std::size_t(n + 1)) {  // first use (construction leaves them empty for the default scheme)
+    m_x0.resize(n + 1);
+    m_v0.resize(n + 1);
+    for (int k = 0; k < 4; ++k) m_kx[k].assign(n + 1, Eigen::Vector3d::Zero()), m_kv[k].assign(n + 1, Eigen::Vector3d::Zero());
+  }
+  m_x0 = m_position;
+  m_v0 = m_velocity;
+  // stages: derivatives at the listed states; then x = x0 + dt sum(b_k k_k)
+  switch (m_scheme) {
+    case LineTimeScheme::Euler: evaluateStage(0, -1, 0.0, 0); break;
+    case LineTimeScheme::Heun:
+      evaluateStage(0, -1, 0.0, 0);
+      evaluateStage(dt, 0, 1.0, 1);
+      break;
+    case LineTimeScheme::RK2:
+      evaluateStage(0, -1, 0.0, 0);
+      evaluateStage(0.5 * dt, 0, 0.5, 1);
+      break;
+    case LineTimeScheme::RK4:
+      evaluateStage(0, -1, 0.0, 0);
+      evaluateStage(0.5 * dt, 0, 0.5, 1);
+      evaluateStage(0.5 * dt, 1, 0.5, 2);
+      evaluateStage(dt, 2, 1.0, 3);
+      break;
+    case LineTimeScheme::SymplecticEuler: break;
+  }
+  for (int i = 0; i <= n; ++i) {
+    if (!isIntegrated(i)) continue;
+    Eigen::Vector3d dx, dv;
+    switch (m_scheme) {
+      case LineTimeScheme::Euler: dx = m_kx[0][i], dv = m_kv[0][i]; break;
+      case LineTimeScheme::Heun: dx = 0.5 * (m_kx[0][i] + m_kx[1][i]), dv = 0.5 * (m_kv[0][i] + m_kv[1][i]); break;
+      case LineTimeScheme::RK2: dx = m_kx[1][i], dv = m_kv[1][i]; break;
+      default:
+        dx = (m_kx[0][i] + 2.0 * m_kx[1][i] + 2.0 * m_kx[2][i] + m_kx[3][i]) / 6.0;
+        dv = (m_kv[0][i] + 2.0 * m_kv[1][i] + 2.0 * m_kv[2][i] + m_kv[3][i]) / 6.0;
+    }
+    m_position[i] = m_x0[i] + dt * dx;
+    m_velocity[i] = m_v0[i] + dt * dv;
+    if (!std::isfinite(m_position[i].x() + m_position[i].y() + m_position[i].z()))
+      throw std::runtime_error("lumped-mass line: node " + std::to_string(i) + " position is not finite (" +
+                               lineTimeSchemeName(m_scheme) + ", time step above the stable step?)");
+  }
+  // the kinematic ends at the step's end
+  for (int e = 0; e < 2; ++e) {
+    if (m_hasPath[e] && m_endCondition[e] == EndCondition::Kinematic) {
+      const int k = e == 0 ? 0 : n;
+      m_position[k] = m_pathEnd[e][0];
+      m_velocity[k] = m_pathEnd[e][1];
+    }
+    m_hasPath[e] = false;
+  }
+  m_forcesCurrent = false;
+}
+
 void LumpedMassLine::step(double dt) {
+  if (m_scheme != LineTimeScheme::SymplecticEuler) {
+    stepRungeKutta(dt);
+    return;
+  }
   updateForces();
   m_forcesCurrent = false;
-  const double rhoW = m_environment.waterDensity;
-  const double area = m_properties.crossSectionArea();
   for (int i = 0; i <= m_segmentCount; ++i) {
     if (!isIntegrated(i)) continue;
-    // mass matrix m I + rho V (Ca_n (I - q q^T) + Ca_t q q^T), inverted in closed form
-    const double volume = area * m_nodeLength[i];
-    const double normalMass = m_nodeMass[i] + rhoW * volume * m_properties.normalAddedMassCoefficient;
-    const double tangentialMass = m_nodeMass[i] + rhoW * volume * m_properties.tangentialAddedMassCoefficient;
-    const Eigen::Vector3d& q = m_tangent[i];
-    const Eigen::Vector3d& f = m_force[i];
-    const double fq = f.dot(q);
-    const Eigen::Vector3d a = (f - fq * q) / normalMass + (fq / tangentialMass) * q;
+    const Eigen::Vector3d a = acceleration(i);
     m_velocity[i] += dt * a;
     m_position[i] += dt * m_velocity[i];
     if (!std::isfinite(m_position[i].x() + m_position[i].y() + m_position[i].z()))
@@ -229,7 +343,32 @@ double LumpedMassLine::stableTimeStep() const {
   const double damping = 4 * c + cb + ct + m_settlingDampingRate * mass;
   const double omega = std::sqrt(stiffness / mass);
   const double zeta = damping / (2 * mass * omega);
-  return 0.5 * (2.0 / omega) * (std::sqrt(1 + zeta * zeta) - zeta);
+  if (m_scheme == LineTimeScheme::SymplecticEuler) return 0.5 * (2.0 / omega) * (std::sqrt(1 + zeta * zeta) - zeta);
+  // an explicit scheme: the largest h with |R(h lambda)| <= 1 for the mode's eigenvalues lambda =
+  // omega (-zeta +- sqrt(zeta^2 - 1)), R the scheme's stability polynomial (Heun and RK2 share one)
+  const int order = m_scheme == LineTimeScheme::Euler ? 1 : m_scheme == LineTimeScheme::RK4 ? 4 : 2;
+  const std::complex<double> root = std::sqrt(std::complex<double>(zeta * zeta - 1.0, 0.0));
+  const std::complex<double> lambdas[2] = {omega * (-zeta + root), omega * (-zeta - root)};
+  auto stable = [&](double h) {
+    for (const auto& l : lambdas) {
+      const std::complex<double> z = h * l;
+      std::complex<double> r = 1.0, term = 1.0;
+      for (int k = 1; k <= order; ++k) r += (term *= z / double(k));
+      if (std::abs(r) > 1.0 + 1e-12) return false;
+    }
+    return true;
+  };
+  double lo = 0.0, hi = 4.0 / omega;  // RK4 reaches 2.83 / omega on the imaginary axis, 2.79 / omega on the real
+  if (stable(hi)) return 0.5 * hi;
+  for (int it = 0; it < 80; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (stable(mid) ? lo : hi) = mid;
+  }
+  if (!(lo > 0.0))
+    throw ParameterError(std::string("time scheme ") + lineTimeSchemeName(m_scheme) + ": the line's highest mode " +
+                         "(omega " + std::to_string(omega) + " rad/s, damping ratio " + std::to_string(zeta) +
+                         ") is unstable at every step; give the line internal damping (BA) or another tScheme");
+  return 0.5 * lo;
 }
 
 Eigen::Vector3d LumpedMassLine::endForce(LineEnd end) const {

@@ -10,8 +10,10 @@
 //     current, q the node tangent (direction from node i-1 to node i+1);
 //   seabed: vertical spring-damper ((z_b - z) k_b - v_z c_b) d l_i below the seabed, friction
 //     (SeabedFrictionModel) on the horizontal velocity.
-// Time integration: semi-implicit (symplectic) Euler, v += a dt, x += v dt, stable for dt below
-// stableTimeStep() (docs/mooring.md). All arrays are allocated at construction; a step allocates nothing.
+// Time integration: semi-implicit (symplectic) Euler, v += a dt, x += v dt, by default; or one of
+// MoorDyn v2's explicit schemes (a file's tScheme: Euler, Heun, RK2, RK4) on the state (x, v). Each is
+// stable for dt below stableTimeStep() (docs/mooring.md). All arrays are allocated at construction; a
+// step allocates nothing.
 #include <Eigen/Core>
 #include <vector>
 
@@ -28,6 +30,12 @@ enum class EndCondition {
   Kinematic,  // position and velocity prescribed (setEndKinematics), e.g. a fairlead on a hull
   Free,       // integrated like an inner node, with an optional external force (a broken line's end)
 };
+
+// The line's time scheme. SymplecticEuler is IceBond's own (not one of MoorDyn's); the others are
+// MoorDyn v2's tScheme values of the same names: forward Euler, Heun's predictor-corrector, the
+// midpoint Runge-Kutta (RK2, MoorDyn's default) and the classical RK4.
+enum class LineTimeScheme { SymplecticEuler, Euler, Heun, RK2, RK4 };
+const char* lineTimeSchemeName(LineTimeScheme scheme);
 
 class LumpedMassLine {
  public:
@@ -52,6 +60,13 @@ class LumpedMassLine {
   void setEndKinematics(LineEnd end, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity);
   // Free ends: an external force on the end node [N].
   void setEndExternalForce(LineEnd end, const Eigen::Vector3d& force);
+  // Kinematic end `end` moving linearly from (p0, v0) to (p1, v1) over the next step: the Runge-Kutta
+  // stages see it at their own times, and the step ends at (p1, v1). (Symplectic Euler uses the
+  // kinematics at the step's start, as setEndKinematics() leaves them.)
+  void setEndPath(LineEnd end, const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, const Eigen::Vector3d& p1,
+                  const Eigen::Vector3d& v1);
+  void setTimeScheme(LineTimeScheme scheme) { m_scheme = scheme; }
+  LineTimeScheme timeScheme() const { return m_scheme; }
   // Mass-proportional damping -rate * m * v on every node, for settling to rest only [1/s].
   void setSettlingDampingRate(double rate);
 
@@ -85,6 +100,12 @@ class LumpedMassLine {
 
  private:
   int endNode(LineEnd end) const { return end == LineEnd::A ? 0 : m_segmentCount; }
+  // acceleration of integrated node i from the current forces (the closed-form inverse mass matrix)
+  Eigen::Vector3d acceleration(int i) const;
+  void stepRungeKutta(double dt);
+  // one stage: the state x0 + h kx, v0 + h kv (integrated nodes), kinematic ends at fraction c of the
+  // step; its derivative into (kx, kv) of `stage`
+  void evaluateStage(double h, int from, double c, int stage);
   bool isIntegrated(int node) const;
 
   // constant model
@@ -100,6 +121,9 @@ class LumpedMassLine {
   EndCondition m_endCondition[2] = {EndCondition::Fixed, EndCondition::Kinematic};
   Eigen::Vector3d m_endExternalForce[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // [N]
   double m_settlingDampingRate = 0.0;       // [1/s]
+  LineTimeScheme m_scheme = LineTimeScheme::SymplecticEuler;
+  bool m_hasPath[2] = {false, false};       // setEndPath given for the next step
+  Eigen::Vector3d m_pathStart[2][2], m_pathEnd[2][2];  // [end][position, velocity]
   bool m_forcesCurrent = false;             // the force arrays belong to the current state
 
   // state
@@ -114,6 +138,9 @@ class LumpedMassLine {
   std::vector<Eigen::Vector3d> m_tangent;       // node unit tangents (N+1)
   std::vector<Eigen::Vector3d> m_force;         // net force per node (N+1) [N]
   std::vector<double> m_seabedNormalForce;      // (N+1) [N]
+
+  // Runge-Kutta scratch (N+1 each): the step's start, and up to four stage derivatives
+  std::vector<Eigen::Vector3d> m_x0, m_v0, m_kx[4], m_kv[4];
 };
 
 }  // namespace icebond::mooring

@@ -235,9 +235,19 @@ class Parser {
       (key == "DTIC" ? ic.interval : key == "TMAXIC" ? ic.maximumTime : ic.threshold) = v;
       ic.given = true;
     } else if (key == "TSCHEME") {
-      fail("option 'tScheme' = " + t[0] + " is not supported: IceBond's lumped-mass lines integrate with "
-           "semi-implicit Euler only; remove the option to run with it (MoorDyn's default is RK2; the two agree "
-           "as dtM -> 0)");
+      std::string v = t[0];
+      for (char& ch : v) ch = char(std::toupper(static_cast<unsigned char>(ch)));
+      if (v == "EULER")
+        out.config.timeScheme = LineTimeScheme::Euler;
+      else if (v == "HEUN")
+        out.config.timeScheme = LineTimeScheme::Heun;
+      else if (v == "RK2")
+        out.config.timeScheme = LineTimeScheme::RK2;
+      else if (v == "RK4")
+        out.config.timeScheme = LineTimeScheme::RK4;
+      else
+        fail("option 'tScheme' = " + t[0] + " is not supported: allowed Euler, Heun, RK2, RK4 (MoorDyn's explicit "
+             "one-step schemes); without the option IceBond's lines integrate with semi-implicit Euler");
     } else if (key == "CDSCALEIC" || key == "ICGENDYNAMIC") {
       out.ignoredOptions.push_back(name + " (IceBond relaxes the initial condition with its own settling damping; "
                                           "only the path to the equilibrium differs)");
@@ -407,6 +417,8 @@ void writeMoorDyn(const MooringSystemConfig& c, std::ostream& out, const std::st
   const auto& e = c.environment;
   out << "---------------------- OPTIONS -----------------------------------------\n";
   if (c.maximumLineTimeStep > 0) out << c.maximumLineTimeStep << " dtM - line time step (s)\n";
+  if (c.timeScheme != LineTimeScheme::SymplecticEuler)  // (the default has no MoorDyn name: no line)
+    out << lineTimeSchemeName(c.timeScheme) << " tScheme - time integrator\n";
   out << e.gravity << " g - gravity (m/s^2)\n"
       << e.waterDensity << " rho - water density (kg/m^3)\n"
       << e.waterDepth << " WtrDpth - water depth (m)\n"

@@ -5,10 +5,11 @@
 // represent (free or body points, rods, bodies, bending stiffness, nonlinear tables, waves,
 // currents, point masses on fairleads) and any unknown section, option or malformed entry throws
 // icebond::ParameterError naming the file, the line number, the entry and the allowed values.
-// OUTPUTS entries are read and ignored. tScheme is refused whatever its value: IceBond's lines
-// integrate with semi-implicit Euler only (mooring/lumped_mass_line.h), which is none of MoorDyn's
-// schemes; without the option MoorDyn would use RK2, and the two agree as dt -> 0. Seabed friction read from a MoorDyn file uses MoorDyn's
-// saturated-damping model so that both codes run the same physics.
+// OUTPUTS entries are read and ignored. tScheme takes MoorDyn's explicit one-step schemes Euler, Heun,
+// RK2 and RK4 (mooring/lumped_mass_line.h) and refuses the others by name; without it IceBond's lines
+// integrate with semi-implicit Euler, which is none of MoorDyn's (MoorDyn's default is RK2; the two
+// agree as dt -> 0). Seabed friction read from a MoorDyn file uses MoorDyn's saturated-damping model so
+// that both codes run the same physics.
 #include <filesystem>
 #include <istream>
 #include <ostream>

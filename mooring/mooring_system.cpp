@@ -36,6 +36,12 @@ void MooringSystemConfig::validate(const Eigen::Isometry3d& pose) const {
   if (lines.empty()) throw ParameterError("parameter 'lines' = 0 lines is out of range: allowed [1, inf)");
   requireNonNegative("maximumLineTimeStep [s]", maximumLineTimeStep);
   requireRange("catenarySeabedFrictionCoefficient [-]", catenarySeabedFrictionCoefficient, 0.0, true, 10.0, true);
+  // the stick points of stick-slip friction move at every force evaluation: one per step only
+  if (timeScheme != LineTimeScheme::SymplecticEuler && environment.frictionModel == SeabedFrictionModel::StickSlip &&
+      environment.seabedFrictionCoefficient > 0)
+    throw ParameterError(std::string("time scheme ") + lineTimeSchemeName(timeScheme) +
+                         " with stick-slip seabed friction: allowed only with symplectic Euler (MoorDyn files use "
+                         "saturated-damping friction, which any scheme takes)");
   for (std::size_t i = 0; i < lines.size(); ++i) lines[i].validate(environment, pose, lineLabel(static_cast<int>(i)));
 }
 
@@ -56,7 +62,12 @@ MooringSystem::MooringSystem(MooringSystemConfig config, const Eigen::Isometry3d
     }
     line.setEndCondition(LineEnd::A, EndCondition::Fixed);
     line.setEndCondition(LineEnd::B, EndCondition::Kinematic);
-    step = std::min(step, line.stableTimeStep());
+    line.setTimeScheme(m_config.timeScheme);
+    try {
+      step = std::min(step, line.stableTimeStep());
+    } catch (const ParameterError& e) {
+      throw ParameterError(lineLabel(i) + e.what());
+    }
   }
   if (m_config.maximumLineTimeStep > 0) step = std::min(step, m_config.maximumLineTimeStep);
   m_lineTimeStep = step;
@@ -200,9 +211,15 @@ void MooringSystem::advance(const HullState& start, const HullState& end, double
     // fairlead position and velocity interpolated linearly between the start and end hull states
     const Eigen::Vector3d p0 = fairleadWorld(i, start.pose), p1 = fairleadWorld(i, end.pose);
     const Eigen::Vector3d v0 = fairleadVelocity(i, start), v1 = fairleadVelocity(i, end);
+    const bool stages = m_config.timeScheme != LineTimeScheme::SymplecticEuler;
     for (int k = 0; k < substeps; ++k) {
       const double a = static_cast<double>(k) / substeps;
-      if (driven) line.setEndKinematics(LineEnd::B, p0 + (p1 - p0) * a, v0 + (v1 - v0) * a);
+      if (driven && stages) {  // the Runge-Kutta stages see the fairlead at their own times
+        const double b = static_cast<double>(k + 1) / substeps;
+        line.setEndPath(LineEnd::B, p0 + (p1 - p0) * a, v0 + (v1 - v0) * a, p0 + (p1 - p0) * b, v0 + (v1 - v0) * b);
+      } else if (driven) {
+        line.setEndKinematics(LineEnd::B, p0 + (p1 - p0) * a, v0 + (v1 - v0) * a);
+      }
       line.step(h);
     }
     if (driven) line.setEndKinematics(LineEnd::B, p1, v1);

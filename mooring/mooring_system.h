@@ -48,6 +48,7 @@ struct MooringSystemConfig {
   std::vector<MooringLineDefinition> lines;
   MooringModel model = MooringModel::LumpedMass;
   double maximumLineTimeStep = 0.0;           // cap on the line sub-step [s] (0: the stable step only)
+  LineTimeScheme timeScheme = LineTimeScheme::SymplecticEuler;  // lumped-mass lines (a MoorDyn file's tScheme)
   double catenarySeabedFrictionCoefficient = 0.0;  // C_B of the quasi-static catenary [-]
 
   // Checks every parameter; fairleads are checked at `pose` (must lie above the seabed).

@@ -117,12 +117,12 @@ TEST(MooringDriver, UnsupportedOptionStopsTheRunWithItsName) {
   text << in.rdbuf();
   std::string s = text.str();
   const std::string options = "---------------------- OPTIONS -----------------------------------------\n";
-  s.insert(s.find(options) + options.size(), "RK4      tScheme      - time integrator\n");
-  const fs::path f = d / "rk4.dat";
+  s.insert(s.find(options) + options.size(), "AB3      tScheme      - time integrator\n");
+  const fs::path f = d / "ab3.dat";
   std::ofstream(f) << s;
   const auto r = icebond::testing::runCli("run mooring --set moordyn=" + f.string() + " --out " + (d / "run").string());
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("'tScheme' = RK4 is not supported"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'tScheme' = AB3 is not supported"), std::string::npos) << r.output;
   const auto missing = icebond::testing::runCli("run mooring --out " + (d / "run2").string());
   EXPECT_EQ(missing.code, 2) << missing.output;
   EXPECT_NE(missing.output.find("'moordyn' is required"), std::string::npos) << missing.output;
