@@ -251,13 +251,20 @@ BondCalibration calibrateBonds(const BondCalibrationRequest& q, std::ostream* lo
       beam.maxTravel = 2.0 * travel;
       continue;
     }
-    if (r.beamModulus <= 0 || r.flexuralStrength <= 0) break;  // no linear range: nothing to scale
+    if (r.beamModulus <= 0 || r.flexuralStrength <= 0) {  // no linear range: nothing to scale
+      best.failureReason = "the run at E_b = " + std::to_string(r.bondModulus) + " Pa, sigma_c = " +
+                           std::to_string(r.bondStrength) + " Pa gave no linear range (beam modulus " +
+                           std::to_string(r.beamModulus) + " Pa, flexural strength " + std::to_string(r.flexuralStrength) +
+                           " Pa): the beam failed at once; the targets are out of the beam's reach";
+      break;
+    }
     const double eE = std::log(r.beamModulus / q.elasticModulus), eS = std::log(r.flexuralStrength / q.flexuralStrength);
     const double relE = std::abs(r.beamModulus / q.elasticModulus - 1.0);
     const double relS = std::abs(r.flexuralStrength / q.flexuralStrength - 1.0);
     const double score = std::max(relE / q.modulusTolerance, relS / q.strengthTolerance);
     if (score < bestScore) {
       bestScore = score;
+      best.hasResult = true;
       best.bondYoungsModulus = r.bondModulus;
       best.bondStrength = r.bondStrength;
       best.bondShearStrength = q.shearToTensileStrength * r.bondStrength;
@@ -293,13 +300,31 @@ BondCalibration calibrateBonds(const BondCalibrationRequest& q, std::ostream* lo
   }
   best.bendingRuns = int(best.runs.size());
   best.calibrationRuns = best.bendingRuns;
+  if (!best.converged && best.failureReason.empty()) {
+    std::ostringstream why;
+    why.precision(4);
+    if (!best.hasResult)
+      why << "the beam did not break in any of the " << best.bendingRuns << " bending runs (the pin travel doubled "
+          << "each time, up to " << beam.maxTravel << " m): with sigma_c = " << std::exp(y) * 1e-6
+          << " MPa it is stronger than the travel reaches; a target sigma_f of " << q.flexuralStrength * 1e-6
+          << " MPa needs more runs (--max-runs) or is out of reach";
+    else
+      why << "the closest of " << best.bendingRuns << " bending runs gave E_beam = " << best.beamModulus * 1e-9
+          << " GPa (" << 100 * (best.beamModulus / q.elasticModulus - 1) << " %, tolerance " << 100 * q.modulusTolerance
+          << " %) and sigma_f = " << best.flexuralStrength * 1e-6 << " MPa ("
+          << 100 * (best.flexuralStrength / q.flexuralStrength - 1) << " %, tolerance " << 100 * q.strengthTolerance
+          << " %); raise --max-runs or the tolerances";
+    best.failureReason = why.str();
+  }
   if (best.converged && !file.empty() && store(file, key, best, log)) best.cacheFile = file;
   best.wallSeconds = seconds();
-  if (log)
+  if (log && best.hasResult)
     *log << std::setprecision(6) << (best.converged ? "converged" : "NOT converged") << " after " << best.bendingRuns
          << " bending runs (" << std::setprecision(3) << best.wallSeconds << " s): E_b = " << std::setprecision(6)
          << best.bondYoungsModulus * 1e-9 << " GPa, sigma_c = " << best.bondStrength * 1e-6 << " MPa -> E_beam = "
-         << best.beamModulus * 1e-9 << " GPa, sigma_f = " << best.flexuralStrength * 1e-6 << " MPa\n";
+         << best.beamModulus * 1e-9 << " GPa, sigma_f = " << best.flexuralStrength * 1e-6 << " MPa"
+         << (best.converged ? "" : " (the closest run)") << "\n";
+  if (log && !best.converged) *log << "NOT converged: " << best.failureReason << "\n";
   return best;
 }
 

@@ -93,6 +93,8 @@ struct BondCalibration {
   std::vector<BondCalibrationRun> runs;  // this call's runs, in order
   FourPointBendingGeometry beam;    // the specimen, defaults resolved
   std::filesystem::path cacheFile;  // the entry read or written (empty: none)
+  bool hasResult = false;           // some run broke with a linear range: the fields above are its best
+  std::string failureReason;        // why it did not converge (empty when it did)
   double wallSeconds = 0.0;         // this call [s]
 };
 

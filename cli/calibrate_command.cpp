@@ -332,6 +332,15 @@ int calibrateCommand(const std::vector<std::string>& args) {
   q.validate();
   describe(s, std::cout);
   const BondCalibration c = calibrateBonds(q, &std::cout);
+  if (!c.converged) {
+    // why, on stderr; and no result lines (no zeros) when no run gave one
+    std::cerr << "icebond calibrate: NOT converged: " << c.failureReason << "\n";
+    if (!c.hasResult) {
+      std::cout << "converged=false\nbending_runs=" << c.bendingRuns << "\n";
+      if (!out.empty()) std::cout << "nothing written to " << out << " (no result)\n";
+      return 1;
+    }
+  }
   if (!out.empty()) writeCalibrationIni(c, q, out);
   std::cout << std::setprecision(10) << "bond_youngs_modulus_Pa=" << c.bondYoungsModulus
             << "\nbond_strength_Pa=" << c.bondStrength << "\nbond_shear_strength_Pa=" << c.bondShearStrength

@@ -125,7 +125,8 @@ BondChoice chooseBonds(const Parameters& p, std::ostream* log) {
   if (!r.converged)
     throw std::runtime_error("the bond calibration for E = " + std::to_string(q.elasticModulus) + " Pa, sigma_f = " +
                              std::to_string(q.flexuralStrength) + " Pa did not converge in " +
-                             std::to_string(r.bendingRuns) + " bending runs (icebond calibrate shows them)");
+                             std::to_string(r.bendingRuns) + " bending runs: " + r.failureReason +
+                             " (icebond calibrate shows the runs)");
   if (log)
     *log << "spar-ice: bonds calibrated " << (r.fromCache ? "(from the cache " + r.cacheFile.string() + ")" : "now")
          << ": bond modulus " << r.bondYoungsModulus << " Pa, sigma_c " << r.bondStrength << " Pa, tau_c "

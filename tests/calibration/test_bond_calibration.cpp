@@ -215,3 +215,29 @@ TEST(BondCalibration, BadInputNamesTheParameterAndRange) {
   EXPECT_EQ(t.code, 2);
   EXPECT_NE(t.output.find("strength-tolerance"), std::string::npos) << t.output;
 }
+
+// A target the calibration cannot reach says why on stderr, exits 1 and prints no result of zeros: a
+// flexural strength of 50 MPa (67 x the base ice's) on a beam that does not break within its pin travel
+// in the one run allowed; and a reachable target stopped after one run reports its closest run (nonzero)
+// with how far it is from the target.
+TEST(BondCalibration, UnreachableTargetSaysWhyAndPrintsNoZeros) {
+  const fs::path dir = cacheDir() / "unreachable";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string base = std::string(ICEBOND_CLI_PATH) + " calibrate --elastic-modulus 4e9 --pin-speed 0.05 "
+                           "--threads 1 --max-runs 1 --cache " + (dir / "cache").string();
+  // (the line prefixed "icebond calibrate:" is the one on stderr; the log on stdout has its own)
+  auto r = icebond::testing::runCliShell(base + " --flexural-strength 50e6 --out " + (dir / "c.ini").string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("icebond calibrate: NOT converged: the beam did not break"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("bond_youngs_modulus_Pa=0"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("bond_youngs_modulus_Pa="), std::string::npos) << "no result line without a result";
+  EXPECT_FALSE(fs::exists(dir / "c.ini")) << "no calibration file of zeros";
+  r = icebond::testing::runCliShell(base + " --flexural-strength 0.3e6");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("icebond calibrate: NOT converged: the closest of 1 bending runs gave E_beam"),
+            std::string::npos) << r.output;
+  const auto at = r.output.find("flexural_strength_Pa=");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  EXPECT_GT(std::stod(r.output.substr(at + 21)), 0.0);
+}
