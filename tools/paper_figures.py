@@ -10,6 +10,8 @@ usage:
       results.csv, table3_line08.csv and Figs. 9-15 from the cases listed in CASES_CSV (columns case,
       ice_speed_mps, ice_thickness_m, flexural_strength_MPa, run_dir, done_file, calibration_file; paths
       relative to the current folder).
+  tools/paper_figures.py selftest [--out DIR]
+      Fig. 10 of a synthetic short record: its natural-frequency labels do not overlap (exit 1 if they do).
 
 Every statistic leaves out the first S seconds (the start-up transient); results.csv states the window
 per case. Forces are the time series' output-interval means, so a maximum is the largest such mean.
@@ -423,7 +425,65 @@ def statistics_figure(path, fig_title, prefix, unit_label, scale, results, info,
     save(fig, path)
 
 
-def psd_figure(path, results, info, ref):
+MARK_STYLE = {"surge": "--", "heave": ":", "pitch": "-."}  # line style of each natural frequency
+
+
+def boxes_overlap(a, b, pad=0.0):
+    """Whether two display-coordinate Bboxes overlap (or come closer than pad pixels)."""
+    return a.x0 < b.x1 + pad and b.x0 < a.x1 + pad and a.y0 < b.y1 + pad and b.y0 < a.y1 + pad
+
+
+def mark_frequencies(ax, marks, stagger=True):
+    """The paper's natural frequencies [(omega, name)] as vertical lines, each labelled beside its line from
+    the top of the axes down. Call it once the figure's layout is final: it works in display coordinates. A
+    label that would overlap one already placed (lines closer together than a label is wide: with a short
+    record the axis runs to ~7.7 rad/s and 0.0231, 0.1571 and 0.2513 rad/s lie within 15 pixels) goes below
+    it instead; one that no longer fits in the axes is named in the legend. Returns the labels (Text)."""
+    renderer = ax.figure.canvas.get_renderer()
+    to_axes = ax.transAxes.inverted()
+    bottom = ax.get_window_extent(renderer).y0
+    lo, hi = ax.get_xlim()
+    pad = 3.0  # pixels between labels
+    placed = []
+    for w, q in sorted((m for m in marks if m[0] and lo <= m[0] <= hi), key=lambda m: m[0]):
+        line = ax.axvline(w, color="0.4", ls=MARK_STYLE.get(q, ":"), lw=1)
+        top = 1.0
+        while True:
+            t = ax.text(w, top, " %s %.4g" % (q, w), rotation=90, va="top", ha="left", fontsize=7, color="0.3",
+                        transform=ax.get_xaxis_transform(), zorder=5,  # over the lines of its neighbours
+                        bbox=dict(boxstyle="square,pad=0.1", fc="white", ec="none", alpha=0.85))
+            box = t.get_window_extent(renderer)
+            clash = [p.get_window_extent(renderer) for p in placed] if stagger else []
+            clash = [b for b in clash if boxes_overlap(box, b, pad)]
+            if not clash or box.y0 < bottom:
+                break
+            t.remove()  # below the lowest label it meets, and try again
+            top = to_axes.transform((0, min(b.y0 for b in clash) - pad))[1]
+        if box.y0 < bottom:
+            t.remove()
+            line.set_label("%s natural frequency %.4g rad/s" % (q, w))
+        else:
+            placed.append(t)
+    return placed
+
+
+def place_legend(ax, avoid):
+    """The legend where matplotlib finds the least data, unless it covers one of the Text artists in avoid
+    (matplotlib 3.6's "best" does not look at texts): then the first corner or side that covers none."""
+    renderer = ax.figure.canvas.get_renderer()
+    boxes = [t.get_window_extent(renderer) for t in avoid]
+    for loc in ("best", "upper right", "lower right", "lower left", "center right", "lower center", "upper center",
+                "center", "center left", "upper left"):
+        leg = ax.legend(fontsize=8, loc=loc)
+        box = leg.get_window_extent(renderer)
+        if not any(boxes_overlap(box, b) for b in boxes):
+            return leg
+    return ax.legend(fontsize=8)
+
+
+def psd_figure(path, results, info, ref, stagger=True):
+    """Fig. 10. Returns the frequency labels of each panel (lists of Text; their boxes are those of the saved
+    figure up to its dpi) and the panels' legends."""
     rows = series_rows(results, info, "speed")
     which = "the speed series (h = 2 m, sigma_f = 0.75 MPa)"
     if not rows:
@@ -431,7 +491,7 @@ def psd_figure(path, results, info, ref):
         which = "every case (no case of the speed series was run)"
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     marks = [(ref.get(("*", q + "_natural_frequency")), q) for q in ("surge", "heave", "pitch")]
-    texts = []
+    texts, drawn = [], []
     for ax, key, ylabel, title in ((axes[0], "force_psd", "S [MN^2 s/rad]", "(a) surge ice force"),
                                    (axes[1], "surge_psd", "S [m^2 s/rad]", "(b) surge motion")):
         xmax, plotted, positive = 0.0, False, True
@@ -447,15 +507,10 @@ def psd_figure(path, results, info, ref):
                 texts.append("%s: %.4g s in %d segment(s), d_omega = %.3g rad/s" % (
                     r["case"], p["record_s"], p["segments"], p["d_omega"]))
         if plotted:
-            for w, q in marks:
-                if w:
-                    ax.axvline(w, color="0.4", ls="--" if q == "surge" else ":", lw=1)
-                    ax.text(w, 1.0, " %s %.4g" % (q, w), rotation=90, va="top", ha="left", fontsize=7, color="0.3",
-                            transform=ax.get_xaxis_transform())
             if positive:
                 ax.set_yscale("log")
             ax.set_xlim(0, xmax)
-            ax.legend(fontsize=8)
+            drawn.append(ax)
         else:
             no_data(ax, "records too short for a spectrum (fewer than 8 samples after the transient)")
         ax.set_xlabel("angular frequency [rad/s]")
@@ -470,7 +525,64 @@ def psd_figure(path, results, info, ref):
                  fontsize=8)
     fig.text(0.01, 0.01, "\n".join(texts), fontsize=7, va="bottom")
     fig.tight_layout(rect=(0, 0.04 + 0.025 * len(texts), 1, 1))
+    # the labels and legends last, in the final layout's display coordinates
+    labels, legends = [], []
+    for ax in drawn:
+        labels.append(mark_frequencies(ax, marks, stagger))
+        legends.append(place_legend(ax, labels[-1]))
     save(fig, path)
+    return labels, legends
+
+
+def self_test(out_dir):
+    """Fig. 10 of a short record (4.9 s at 0.01 s: the axis runs to 7.7 rad/s, so the three natural
+    frequencies lie within 15 pixels): no two frequency labels overlap, none leaves its axes, no legend
+    covers a label, and without staggering they would overlap (the check sees the problem it guards against).
+    Returns the number of failures."""
+    import matplotlib.transforms as mtransforms
+    ref = {("*", "surge_natural_frequency"): 0.0231, ("*", "heave_natural_frequency"): 0.2513,
+           ("*", "pitch_natural_frequency"): 0.1571}
+    t = np.arange(0, 4.9, 0.01)
+    results, info = [], {}
+    for k, v in enumerate((0.1, 0.3, 0.5)):
+        name = case_name(v, 2.0, 0.75)
+        x = np.sin(2 * math.pi * (1 + k) * t / 4.9) + 0.1 * np.cos(37 * t)
+        results.append(dict(case=name))
+        info[name] = dict(params=dict(v=v, h=2.0, sf=0.75), series=["speed"], force_psd=welch(t, x),
+                          surge_psd=welch(t, 0.01 * x))
+    failures = 0
+
+    def check(ok, what):
+        nonlocal failures
+        print(("ok   " if ok else "FAIL ") + what)
+        failures += 0 if ok else 1
+
+    os.makedirs(out_dir, exist_ok=True)
+    for stagger in (True, False):
+        labels, legends = psd_figure(os.path.join(out_dir, "fig10_%s.png" % ("staggered" if stagger else "naive")),
+                                     results, info, ref, stagger)
+        check(len(labels) == 2 and all(len(p) == 3 for p in labels), "%s: 3 labels on each of 2 panels" % (
+            "staggered" if stagger else "naive"))
+        clashes = []
+        for panel, (texts, leg) in enumerate(zip(labels, legends)):
+            r = texts[0].figure.canvas.get_renderer() if texts else None
+            boxes = [(tx.get_text().strip(), tx.get_window_extent(r)) for tx in texts]
+            clashes += ["panel %d: '%s' and '%s'" % (panel, a[0], b[0])
+                        for i, a in enumerate(boxes) for b in boxes[i + 1:] if boxes_overlap(a[1], b[1])]
+            if stagger:
+                axbox = texts[0].axes.get_window_extent(r)
+                inside = all(mtransforms.Bbox.intersection(axbox, b) is not None and b.y0 >= axbox.y0 - 0.5
+                             and b.y1 <= axbox.y1 + 0.5 for _, b in boxes)
+                check(inside, "panel %d: every label inside its axes" % panel)
+                lb = leg.get_window_extent(r)
+                check(not any(boxes_overlap(lb, b) for _, b in boxes), "panel %d: the legend covers no label" % panel)
+                xs = ", ".join("%s at x = %.0f px" % (n, b.x0) for n, b in boxes)
+                print("     panel %d (x axis 0..%.2f rad/s): %s" % (panel, texts[0].axes.get_xlim()[1], xs))
+        if stagger:
+            check(not clashes, "staggered labels: no two overlap" + (" (%s)" % "; ".join(clashes) if clashes else ""))
+        else:
+            check(bool(clashes), "unstaggered labels would overlap (%d pair(s)): the check can fail" % len(clashes))
+    return failures
 
 
 def sweep_command(a):
@@ -525,7 +637,15 @@ def main():
     s.add_argument("--transient", type=float, default=0.0, help="start-up transient left out [s]")
     s.add_argument("--psd-segment", type=float, default=None, help="Welch segment length [s] (default: the record)")
     s.add_argument("--out", default="results")
+    t = sub.add_parser("selftest", help="check that Fig. 10's frequency labels do not overlap for a short record")
+    t.add_argument("--out", default=None, help="folder for its two PNGs (default: a temporary folder)")
     a = ap.parse_args()
+    if a.command == "selftest":
+        import tempfile
+        with tempfile.TemporaryDirectory() as tmp:
+            failures = self_test(a.out or tmp)
+        print("selftest: %s" % ("PASS" if not failures else "%d FAILED" % failures))
+        sys.exit(1 if failures else 0)
     if a.command == "case":
         a.out = a.out or a.run_dir
         if a.transient < 0:

@@ -2,7 +2,8 @@
 # The paper workflow's tiny configuration end to end (CI): calibrations, the seven runs, every figure and
 # results.csv, in a temporary folder. Checks that every expected file exists and is non-empty, that the
 # PNGs are PNGs, that results.csv has one row per case (7), each started from its pilot's offset with window
-# statistics, and that a second invocation has nothing to do.
+# statistics, that a second invocation has nothing to do, and tools/paper_figures.py selftest (Fig. 10's
+# frequency labels do not overlap).
 #
 # usage: workflows/paper/test_tiny.sh [ICEBOND]     (default: $ICEBOND, else build/icebond)
 #   CORES=N (default: nproc), KEEP=1 keeps the folder, SNAKEMAKE=path (default: snakemake on PATH)
@@ -91,6 +92,10 @@ PY
 if ! "$snakemake" -s "$here/Snakefile" -d "$work" --cores 1 --configfile "$here/config/tiny.yaml" \
     --config icebond="$icebond" -n 2>&1 | grep -q "Nothing to be done"; then
   echo "a second invocation would rerun jobs"; fail=1
+fi
+# Fig. 10's natural-frequency labels do not overlap for a short record (issue 28 item 24)
+if ! /usr/bin/python3 "$repo/tools/paper_figures.py" selftest >"$work/selftest.log" 2>&1; then
+  cat "$work/selftest.log"; echo "tools/paper_figures.py selftest failed"; fail=1
 fi
 if ((fail)); then KEEP=1; echo "FAIL"; exit 1; fi
 echo "PASS: ${#expected[@]} files, results.csv with ${#cases[@]} rows"

@@ -10,7 +10,8 @@
 # it continues it with `ICEBOND resume RUN_DIR` instead; any other RUN_DIR is removed and run afresh.
 # IceBond's output goes to RUN_DIR/icebond.log, appended across attempts (Snakemake empties its own log of
 # a job before each attempt). On success it writes DONE_FILE (key = value: wall time summed over attempts,
-# threads, attempts).
+# threads, attempts). A SIGTERM or SIGINT is passed on to IceBond, which writes a checkpoint and exits; the
+# script waits for it and records the attempt with IceBond's exit status.
 set -euo pipefail
 if (($# < 6)); then
   sed -n '2,11p' "$0" >&2
@@ -54,14 +55,29 @@ t0="$(date +%s.%N)"
 log="$dir/icebond.log"
 echo "[run_case] attempt $attempt ($mode) at $start_utc: $cmd_text" | tee -a "$log"
 echo "[run_case] IceBond's output: $log"
-set +e
+# IceBond runs in the background so that a SIGTERM or SIGINT sent to this script (Slurm's scancel or --time
+# limit, which signal every process of the job; a kill of this script alone) does not end the script before
+# IceBond has written its checkpoint: the signal is passed on, and the script waits for IceBond to exit and
+# records the attempt.
+forward() { echo "[run_case] SIG$1: IceBond writes a checkpoint and stops" >>"$log"; kill -s "$1" "$pid" 2>/dev/null || true; }
+trap 'forward TERM' TERM
+trap 'forward INT' INT
 if [ "$mode" = resume ]; then
-  "$icebond" resume "$dir" >>"$log" 2>&1
+  "$icebond" resume "$dir" >>"$log" 2>&1 &
 else
-  "${cmd[@]}" >>"$log" 2>&1
+  "${cmd[@]}" >>"$log" 2>&1 &
 fi
-rc=$?
+pid=$!
+set +e
+while :; do
+  wait "$pid"
+  rc=$?
+  # a wait interrupted by a trapped signal returns > 128 while IceBond still runs: wait again
+  if ((rc > 128)) && kill -0 "$pid" 2>/dev/null; then continue; fi
+  break
+done
 set -e
+trap - TERM INT
 wall="$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.3f", b - a }')"
 printf '%d,%s,%s,%s,%d\n' "$attempt" "$mode" "$start_utc" "$wall" "$rc" >>"$dir/workflow_attempts.csv"
 if ((rc != 0)); then
