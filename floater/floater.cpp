@@ -130,6 +130,29 @@ std::array<double, 6> coupledPeriods(const hydro::Matrix6d& rigid, const hydro::
   return periods;
 }
 
+// Per DOF with every other DOF locked: 2 pi sqrt((M_ii + A_ii(w)) / K_ii), A(w) at the DOF's own
+// frequency with WAMIT (fixed point), A_inf otherwise.
+std::array<double, 6> singleDofPeriods(const hydro::Matrix6d& rigid, const hydro::Matrix6d& stiffness,
+                                       const hydro::WamitRadiation* wamit, const hydro::Matrix6d& addedMass) {
+  std::array<double, 6> periods{};
+  for (int dof = 0; dof < 6; ++dof) {
+    if (!(stiffness(dof, dof) > 0)) {
+      periods[dof] = INFINITY;
+      continue;
+    }
+    double a = addedMass(dof, dof), w = 0.0;
+    for (int it = 0; it < (wamit ? 60 : 1); ++it) {
+      const double next = std::sqrt(stiffness(dof, dof) / (rigid(dof, dof) + a));
+      const bool done = std::abs(next - w) < 1e-10 * next;
+      w = next;
+      if (!wamit || done) break;
+      a = addedMassAt(*wamit, w)(dof, dof);
+    }
+    periods[dof] = 2 * M_PI / w;
+  }
+  return periods;
+}
+
 void check(FloaterModel& m, CheckAction action, const std::string& what) {
   if (action == CheckAction::Error)
     throw ParameterError("floater '" + m.definition.name + "' (" + m.definition.file.string() + "): " + what);
@@ -547,6 +570,7 @@ FloaterModel prepareFloater(const FloaterDefinition& d) {
   k(3, 3) -= weight * d.mass.centreOfGravity.z();
   k(4, 4) -= weight * d.mass.centreOfGravity.z();
   m.naturalPeriods = coupledPeriods(d.mass.rigidBodyMatrix(), k, m.wamit ? &*m.wamit : nullptr, m.addedMassInfinite);
+  m.singleDofPeriods = singleDofPeriods(d.mass.rigidBodyMatrix(), k, m.wamit ? &*m.wamit : nullptr, m.addedMassInfinite);
   return m;
 }
 

@@ -121,6 +121,9 @@ struct FloaterModel {
   // DOF (the mode with the DOF's largest share of potential energy; A(w) at the mode's own
   // frequency with WAMIT, A_inf with strip theory) [s]
   std::array<double, 6> naturalPeriods{};
+  // Linear periods of each DOF alone, every other DOF locked: 2 pi sqrt((M_ii + A_ii(w)) / K_ii) [s]
+  // (free-decay with free-dofs = single; inf where K_ii <= 0)
+  std::array<double, 6> singleDofPeriods{};
   // The static restoring of each DOF at rest: C_ii + K_ii of the mooring, with the weight's -m g z_G in roll
   // and pitch [N/m, N m/rad]; heave, roll and pitch must be positive for the floater to float upright.
   std::array<double, 6> staticRestoring() const;

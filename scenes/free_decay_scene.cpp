@@ -57,8 +57,10 @@ void FreeDecayScene::prepare(const FreeDecaySetup& s, std::ostream* log) {
     r.centreOfGravityZ = fd.mass.centreOfGravity.z();
     r.mooringSurgeStiffness = model.mooringStiffness(0, 0);
     r.mooringVerticalLoad = model.mooringVerticalLoad;
-    r.predictedPeriod = model.naturalPeriods[s.dof];
-    r.paperPeriod = fd.referencePeriods[s.dof];
+    // with the other DOFs locked the DOF oscillates alone: its own period, not the coupled mode's
+    r.predictedPeriod = s.singleDof ? model.singleDofPeriods[s.dof] : model.naturalPeriods[s.dof];
+    // a published period is the free system's: a locked decay is not compared with it
+    r.paperPeriod = s.singleDof ? 0.0 : fd.referencePeriods[s.dof];
     r.paperSource = fd.referenceSource;
     if (s.mooring == SparMooring::Spring && fd.mooring == FloaterMooring::MoorDyn)
       throw ParameterError("parameter 'mooring' = spring is the built-in design's stand-in; the floater '" + fd.name +
@@ -71,7 +73,8 @@ void FreeDecayScene::prepare(const FreeDecaySetup& s, std::ostream* log) {
                            : fd.mooring == FloaterMooring::Stiffness ? "6x6 stiffness of the floater file"
                                                                      : "none";
     r.duration = s.duration > 0 ? s.duration : 8.0 * r.predictedPeriod;
-    r.shortestPeriod = *std::min_element(model.naturalPeriods.begin(), model.naturalPeriods.end());
+    r.shortestPeriod = s.singleDof ? r.predictedPeriod
+                                   : *std::min_element(model.naturalPeriods.begin(), model.naturalPeriods.end());
     wc.particles.gravity = Eigen::Vector3d(0, 0, -fd.water.gravity);
     m_world = std::make_unique<btx::IceWorld>(wc);
     btx::HullBodyDef def = floaterHullDef(model, &steel);
@@ -386,7 +389,9 @@ void FreeDecayScene::writeSummary(const RunContext& ctx, bool complete) {
   }
   sum.add("crossings", double(r.estimate.crossings));
   sum.add("predicted_period_s", r.predictedPeriod,
-          s.floaterFile.empty() ? "linear design model (arctic_spar.h)" : "coupled linear 6-DOF model (floater.h)");
+          s.floaterFile.empty() ? "linear design model (arctic_spar.h)"
+          : s.singleDof         ? "the DOF alone, the others locked: 2 pi sqrt((M + A) / K) (floater.h)"
+                                : "coupled linear 6-DOF model (floater.h)");
   if (r.paperPeriod > 0) {
     sum.add("paper_period_s", r.paperPeriod, r.paperSource);
     if (measured) sum.add("difference_from_paper", r.estimate.period / r.paperPeriod - 1.0, "relative");

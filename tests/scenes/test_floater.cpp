@@ -459,6 +459,32 @@ TEST(Floater, Oc3HywindFromFilesHasThePublishedNaturalPeriods) {
   }
 }
 
+// free-dofs = single locks every other DOF, so the DOF oscillates alone: free-decay predicts that
+// period, 2 pi sqrt((M_ii + A_ii(w)) / K_ii), and runs 8 of them by default. OC3-Hywind's pitch alone
+// (about the still-water reference point, surge locked) is far from its coupled surge-pitch mode: 53.15 s
+// against 29.6 s. The measured period is the predicted one within 0.5 % (measured: +0.017 %), and no
+// published (coupled) period is set beside it.
+TEST(Floater, SingleDofFreeDecayPredictsTheDofsOwnPeriod) {
+  const fs::path file = shippedFloaterDirectory() / "oc3_hywind" / "oc3_hywind.ini";
+  const FloaterModel m = prepareFloater(readFloaterFile(file));
+  const hydro::Matrix6d mass = m.definition.mass.rigidBodyMatrix();
+  const double k55 = m.staticRestoring()[4];
+  // the fixed point by hand, from A_inf: A55(w) moves the period by well under 1 % on this hull
+  const double fromInfinite = 2 * M_PI * std::sqrt((mass(4, 4) + m.addedMassInfinite(4, 4)) / k55);
+  EXPECT_NEAR(m.singleDofPeriods[4], fromInfinite, 0.01 * fromInfinite);
+  EXPECT_GT(std::abs(m.singleDofPeriods[4] / m.naturalPeriods[4] - 1), 0.2) << "pitch alone is not the coupled mode";
+  const fs::path d = scratch("single_dof");
+  const auto r = icebond::testing::runCli("run free-decay --out " + (d / "pitch").string() + " -q --set floater=" +
+                                          file.string() + " dof=pitch free-dofs=single offset=2");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto kv = readKeyValues(d / "pitch" / "summary.ini");
+  const double predicted = std::stod(kv.at("predicted_period_s")), measured = std::stod(kv.at("period_s"));
+  EXPECT_NEAR(predicted, m.singleDofPeriods[4], 1e-9 * predicted);
+  EXPECT_NEAR(measured, predicted, 0.005 * predicted);
+  EXPECT_NEAR(std::stod(kv.at("duration_s")), 8 * predicted, 1e-6 * predicted) << "8 of its own periods";
+  EXPECT_EQ(kv.count("paper_period_s"), 0u);
+}
+
 TEST(Floater, CliRefusesDesignKeysWithAFloaterFile) {
   const fs::path d = scratch("cli");
   auto r = icebond::testing::runCli("run free-decay --out " + (d / "a").string() + " --set draft=150");
