@@ -274,12 +274,24 @@ FloaterDefinition readFloaterFile(const fs::path& fileIn) {
   d.hydrodynamics = hydroModel == "wamit" ? FloaterHydrodynamics::Wamit
                     : hydroModel == "bem" ? FloaterHydrodynamics::Bem
                                           : FloaterHydrodynamics::StripTheory;
-  // the BEM's keys (they belong to model = bem only)
-  for (const char* key : {"hydrodynamics.panel-size", "hydrodynamics.waterline-panel-size", "hydrodynamics.frequency-min",
-                          "hydrodynamics.frequency-max", "hydrodynamics.frequency-count",
-                          "hydrodynamics.irregular-frequencies"})
-    if (d.hydrodynamics != FloaterHydrodynamics::Bem && ini.has(key))
-      ini.fail(key, "belongs to 'hydrodynamics.model' = bem, but the model is " + hydroModel);
+  // each model's own keys: one of another model would be ignored silently, so it is refused by name
+  const struct {
+    FloaterHydrodynamics model;
+    const char* name;
+    std::vector<const char*> keys;
+  } ownKeys[] = {
+      {FloaterHydrodynamics::Bem, "bem",
+       {"hydrodynamics.panel-size", "hydrodynamics.waterline-panel-size", "hydrodynamics.frequency-min",
+        "hydrodynamics.frequency-max", "hydrodynamics.frequency-count", "hydrodynamics.irregular-frequencies"}},
+      {FloaterHydrodynamics::Wamit, "wamit",
+       {"hydrodynamics.wamit", "hydrodynamics.wamit-ulen", "hydrodynamics.displaced-volume"}},
+      {FloaterHydrodynamics::StripTheory, "strip-theory",
+       {"hydrodynamics.added-mass-coefficient", "hydrodynamics.keel-added-mass-coefficient"}},
+  };
+  for (const auto& own : ownKeys)
+    for (const char* key : own.keys)
+      if (d.hydrodynamics != own.model && ini.has(key))
+        ini.fail(key, std::string("belongs to 'hydrodynamics.model' = ") + own.name + ", but the model is " + hydroModel);
   if (d.hydrodynamics == FloaterHydrodynamics::Bem && ini.has("geometry.mesh"))
     ini.fail("hydrodynamics.model", "= bem needs 'geometry.profile' (a body of revolution), not a mesh");
   d.bemPanelSize = ini.number("hydrodynamics.panel-size", d.bemPanelSize);

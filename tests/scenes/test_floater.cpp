@@ -339,6 +339,11 @@ TEST(Floater, BemKeysAreCheckedByName) {
        {"'hydrodynamics.irregular-frequencies'", "belongs to 'hydrodynamics.model' = bem"}},
       {cylinderText(kCylinderMass) + "[hydrodynamics]\npanel-size = 1\n", false,
        {"'hydrodynamics.panel-size'", "belongs to 'hydrodynamics.model' = bem, but the model is strip-theory"}},
+      // another model's keys the other way round (issue 28 item 15): strip theory's and WAMIT's under bem
+      {base + "added-mass-coefficient = 1.2\n", false,
+       {"'hydrodynamics.added-mass-coefficient'", "belongs to 'hydrodynamics.model' = strip-theory, but the model is bem"}},
+      {base + "wamit-ulen = 2\n", false,
+       {"'hydrodynamics.wamit-ulen'", "belongs to 'hydrodynamics.model' = wamit, but the model is bem"}},
   };
   for (const Case& c : cases) {
     const std::string e = err(c.text, c.prepare);
@@ -604,6 +609,7 @@ TEST(Floater, MeshHullMustBeClosedConvexAndWithWamit) {
   writeFile(d / "c.obj", cylinderObj(16, 3.0, -50.0, 5.0));
   std::string text = meshFloaterText("c.obj", 1e6, root);
   text.replace(text.find("model = wamit"), 13, "model = strip-theory");
+  text.erase(text.find("wamit = "), text.find("\n", text.find("wamit = ")) - text.find("wamit = ") + 1);  // (a wamit key is refused)
   e = errorOf([&] { readFloaterFile(writeFile(d / "c.ini", text)); });
   EXPECT_NE(e.find("needs 'hydrodynamics.model' = wamit"), std::string::npos) << e;
 }
