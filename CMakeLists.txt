@@ -25,6 +25,23 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+# The Python module (python/, docs/python.md): pybind11 for Debian's /usr/bin/python3, found first so
+# that the libraries below are built position-independent, as a shared extension needs. The CLI then
+# runs the very objects the module runs; -fno-semantic-interposition keeps -fPIC from blocking inlining.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for (Debian's has numpy)")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+include(CMakeDependentOption)
+cmake_dependent_option(ICEBOND_BUILD_PYTHON "Build the Python module icebond (pybind11)" ON "pybind11_FOUND" OFF)
+if(ICEBOND_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 # Common compile settings for every IceBond target. The flags are IceBond's own (BUILD_INTERFACE):
 # a project that uses the installed package gets the include path, the definitions and OpenMP only.
 add_library(icebond_options INTERFACE)
@@ -118,6 +135,9 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/IceBondConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/IceBondConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/IceBondConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/IceBond)
 
+if(ICEBOND_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(ICEBOND_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -83,12 +83,7 @@ int runCommand(const std::vector<std::string>& args) {
     }
     throw icebond::ParameterError("run: no scene given (scenes: see `icebond --help`)");
   }
-  const auto* scene = SceneRegistry::instance().findScene(sceneName);
-  if (!scene) {
-    std::string known;
-    for (const auto& n : SceneRegistry::instance().sceneNames()) known += (known.empty() ? "" : ", ") + n;
-    throw icebond::ParameterError("unknown scene '" + sceneName + "' (scenes: " + known + ")");
-  }
+  const auto* scene = &icebond::scenes::findSceneOrThrow(sceneName);
   icebond::scenes::Parameters params;
   scene->declare(params);
   if (vm.count("help")) {
@@ -97,13 +92,7 @@ int runCommand(const std::vector<std::string>& args) {
     return 0;
   }
   if (out.empty()) throw icebond::ParameterError("run: --out DIR is required");
-  if (vtkEvery < 0) throw icebond::ParameterError("parameter 'vtk-every' = " + std::to_string(vtkEvery) + " must be >= 0");
-  if (threads < 0) throw icebond::ParameterError("parameter 'threads' = " + std::to_string(threads) + " must be >= 0");
-  if (!(checkpointEvery >= 0.0 && checkpointEvery < 1e12))
-    throw icebond::ParameterError("parameter 'checkpoint-every' = " + std::to_string(checkpointEvery) +
-                                  " s is out of range: allowed [0, 1e12)");
-  if (checkpointEvery > 0 && !scene->makeStepped)
-    throw icebond::ParameterError("scene '" + scene->name + "' cannot be checkpointed (--checkpoint-every)");
+  icebond::scenes::checkRunOptions(*scene, vtkEvery, threads, checkpointEvery);
   if (!config.empty()) params.loadIni(config);
   {
     std::map<std::string, std::string> given;  // --set twice for one key is a mistake, not an override
@@ -141,49 +130,13 @@ int resumeCommand(const std::vector<std::string>& args) {
     return 0;
   }
   if (dir.empty()) throw icebond::ParameterError("resume: give the run directory (icebond resume DIR)");
-  if (threads < 0) throw icebond::ParameterError("parameter 'threads' = " + std::to_string(threads) + " must be >= 0");
-  // the header names the scene and the thread count; resumeSteppedScene reads and checks the whole file
-  const icebond::scenes::CheckpointHeader header =
-      icebond::scenes::readCheckpointHeader(icebond::scenes::checkpointPath(dir));
-  const auto* scene = SceneRegistry::instance().findScene(header.scene);
-  if (!scene || !scene->makeStepped)
-    throw icebond::CheckpointError("checkpoint of scene '" + header.scene + "', which this IceBond cannot resume");
-  icebond::scenes::Parameters params;
-  scene->declare(params);
-  const std::filesystem::path ini = std::filesystem::path(dir) / "scene.ini";
-  params.loadIni(ini);
-  const bool newDuration = !vm["duration"].defaulted();
-  if (newDuration && vm.count("stability"))
-    throw icebond::ParameterError("resume: --stability reports and writes nothing; it takes no --duration");
-  if (newDuration && !(std::isfinite(duration) && duration > 0))
-    throw icebond::ParameterError("parameter 'duration' = " + std::to_string(duration) +
-                                  " s is out of range: allowed (0, inf), and at least the checkpoint's time");
-  std::function<void()> rewriteSceneIni;
-  if (newDuration) {
-    params.set("duration", icebond::formatShortest(duration));
-    params.validateAll();
-    // keep scene.ini the record of the run: the new duration, and the scene's derived notes (written once
-    // the checkpoint has been checked against the run: a refused resume leaves scene.ini as it was)
-    rewriteSceneIni = [&params, ini, name = scene->name] {
-      std::ifstream old(ini);
-      std::string line, derived;
-      bool inDerived = false;
-      while (std::getline(old, line)) {
-        if (line.rfind("# derived", 0) == 0) inDerived = true;
-        if (inDerived) derived += line + "\n";
-      }
-      old.close();
-      params.writeIni(ini, "IceBond " ICEBOND_VERSION " scene '" + name + "' (duration extended by resume)");
-      std::ofstream(ini, std::ios::app) << "\n" << derived;
-    };
-  }
-  params.validateAll();
-  icebond::scenes::setThreadCount(threads > 0 ? threads : header.threads);
-  icebond::scenes::RunContext ctx{params, dir, 0, threads > 0 ? threads : header.threads, vm.count("quiet") > 0,
-                                  &std::cout, 0.0, scene->name, vm.count("stability") > 0};
-  ctx.onResumeAccepted = rewriteSceneIni;
-  auto stepped = scene->makeStepped();
-  return icebond::scenes::resumeSteppedScene(*stepped, ctx);
+  icebond::scenes::ResumeOptions options;
+  options.threads = threads;
+  if (!vm["duration"].defaulted()) options.duration = duration;
+  options.stability = vm.count("stability") > 0;
+  options.quiet = vm.count("quiet") > 0;
+  options.log = &std::cout;
+  return icebond::scenes::resumeRun(dir, options);
 }
 
 int benchCommand(const std::vector<std::string>& args) {

@@ -3,11 +3,13 @@
 #include <iomanip>
 #include <stdexcept>
 
+#include "common/file_error.h"
+
 namespace icebond::scenes {
 
 BrokenBondsWriter::BrokenBondsWriter(const std::filesystem::path& file, bool append, std::size_t written)
     : m_file(file), m_out(file, append ? std::ios::app : std::ios::trunc), m_written(append ? written : 0) {
-  if (!m_out) throw std::runtime_error("cannot write '" + file.string() + "'");
+  if (!m_out) throw FileError("cannot write '" + file.string() + "'");
   if (!append) m_out << "time_s,particle_i,particle_j,x_m,y_m,z_m,mode,sigma_Pa,tau_Pa\n";
   m_out << std::setprecision(10);
   m_out.flush();

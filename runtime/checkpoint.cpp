@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "common/file_error.h"
+
 namespace icebond::scenes {
 
 namespace {
@@ -25,16 +27,16 @@ void writeCheckpoint(const std::filesystem::path& file, const CheckpointHeader& 
   const std::filesystem::path tmp = file.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write checkpoint '" + tmp.string() + "'");
+    if (!out) throw FileError("cannot write checkpoint '" + tmp.string() + "'");
     out.write(kMagic, std::streamsize(kMagicSize));
     out.write(head.bytes().data(), std::streamsize(head.bytes().size()));
     out.write(payload.data(), std::streamsize(payload.size()));
     out.flush();
-    if (!out) throw std::runtime_error("writing checkpoint '" + tmp.string() + "' failed (disk full?)");
+    if (!out) throw FileError("writing checkpoint '" + tmp.string() + "' failed (disk full?)");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, file, ec);
-  if (ec) throw std::runtime_error("cannot rename '" + tmp.string() + "' to '" + file.string() + "': " + ec.message());
+  if (ec) throw FileError("cannot rename '" + tmp.string() + "' to '" + file.string() + "': " + ec.message());
 }
 
 namespace {

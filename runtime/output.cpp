@@ -5,12 +5,13 @@
 #include <stdexcept>
 
 #include "runtime/vtk_xml.h"
+#include "common/file_error.h"
 
 namespace icebond::scenes {
 
 CsvWriter::CsvWriter(const std::filesystem::path& file, std::vector<std::string> columns, bool append)
     : m_file(file), m_out(file, append ? std::ios::app : std::ios::trunc), m_columns(std::move(columns)) {
-  if (!m_out) throw std::runtime_error("cannot write '" + file.string() + "'");
+  if (!m_out) throw FileError("cannot write '" + file.string() + "'");
   if (!append) {
     for (std::size_t c = 0; c < m_columns.size(); ++c) m_out << (c ? "," : "") << m_columns[c];
     m_out << "\n";
@@ -68,7 +69,7 @@ std::map<std::string, std::string> readKeyValues(const std::filesystem::path& fi
 }
 
 SummaryWriter::SummaryWriter(const std::filesystem::path& file, const std::string& header) : m_out(file) {
-  if (!m_out) throw std::runtime_error("cannot write '" + file.string() + "'");
+  if (!m_out) throw FileError("cannot write '" + file.string() + "'");
   m_out << "# " << header << "\n" << std::setprecision(10);
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/decimal.h"
+#include "common/file_error.h"
 
 namespace icebond::scenes {
 namespace {
@@ -185,7 +186,7 @@ void Parameters::validateAll() const {
 
 void Parameters::writeIni(const std::filesystem::path& file, const std::string& header) const {
   std::ofstream out(file);
-  if (!out) throw std::runtime_error("cannot write '" + file.string() + "'");
+  if (!out) throw FileError("cannot write '" + file.string() + "'");
   out << "# " << header << "\n# every resolved parameter; rerun with: icebond run <scene> --config this-file\n";
   for (const auto& k : m_order) {
     const Spec& s = m_specs.at(k);

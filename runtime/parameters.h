@@ -59,6 +59,7 @@ class Parameters {
   void writeIni(const std::filesystem::path& file, const std::string& header) const;
   void printHelp(std::ostream& out) const;
   const std::map<std::string, Spec>& specs() const { return m_specs; }
+  const std::vector<std::string>& order() const { return m_order; }  // the keys as declared
 
  private:
   const Spec& spec(const std::string& key) const;

@@ -100,6 +100,7 @@ SignalGuard::~SignalGuard() {
   std::signal(SIGTERM, m_term);
 }
 int pendingSignal() { return int(g_signal); }
+void requestStop(int signal) { g_signal = signal; }
 
 namespace {
 std::string formatNumber(double v) {

@@ -41,6 +41,9 @@ class SignalGuard {
   void (*m_term)(int);
 };
 int pendingSignal();  // the signal received during the current guard (0: none)
+// As if `signal` had arrived during the current guard: the run stops after its step, as on Ctrl-C
+// (the Python module stops a run this way when its progress callback raises).
+void requestStop(int signal);
 
 // Prints a progress line at most every few seconds of wall time.
 class Progress {

@@ -1,12 +1,16 @@
 #include "runtime/scene_registry.h"
 
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
 
+#include "common/decimal.h"
+#include "runtime/checkpoint.h"
 #include "runtime/scene_common.h"
+#include "runtime/stepped_scene.h"
 
 namespace icebond::scenes {
 
@@ -141,6 +145,69 @@ int runScene(const SceneDefinition& scene, Parameters& params, const RunContext&
     return 128 + pendingSignal();
   }
   return code;
+}
+
+const SceneDefinition& findSceneOrThrow(const std::string& name) {
+  const auto& reg = SceneRegistry::instance();
+  if (const auto* scene = reg.findScene(name)) return *scene;
+  std::string known;
+  for (const auto& n : reg.sceneNames()) known += (known.empty() ? "" : ", ") + n;
+  throw ParameterError("unknown scene '" + name + "' (scenes: " + known + ")");
+}
+
+void checkRunOptions(const SceneDefinition& scene, int vtkEvery, int threads, double checkpointEvery) {
+  if (vtkEvery < 0) throw ParameterError("parameter 'vtk-every' = " + std::to_string(vtkEvery) + " must be >= 0");
+  if (threads < 0) throw ParameterError("parameter 'threads' = " + std::to_string(threads) + " must be >= 0");
+  if (!(checkpointEvery >= 0.0 && checkpointEvery < 1e12))
+    throw ParameterError("parameter 'checkpoint-every' = " + std::to_string(checkpointEvery) +
+                         " s is out of range: allowed [0, 1e12)");
+  if (checkpointEvery > 0 && !scene.makeStepped)
+    throw ParameterError("scene '" + scene.name + "' cannot be checkpointed (--checkpoint-every)");
+}
+
+int resumeRun(const std::filesystem::path& dir, const ResumeOptions& options) {
+  if (options.threads < 0)
+    throw ParameterError("parameter 'threads' = " + std::to_string(options.threads) + " must be >= 0");
+  // the header names the scene and the thread count; resumeSteppedScene reads and checks the whole file
+  const CheckpointHeader header = readCheckpointHeader(checkpointPath(dir));
+  const auto* scene = SceneRegistry::instance().findScene(header.scene);
+  if (!scene || !scene->makeStepped)
+    throw CheckpointError("checkpoint of scene '" + header.scene + "', which this IceBond cannot resume");
+  Parameters params;
+  scene->declare(params);
+  const std::filesystem::path ini = dir / "scene.ini";
+  params.loadIni(ini);
+  if (options.duration && options.stability)
+    throw ParameterError("resume: --stability reports and writes nothing; it takes no --duration");
+  if (options.duration && !(std::isfinite(*options.duration) && *options.duration > 0))
+    throw ParameterError("parameter 'duration' = " + std::to_string(*options.duration) +
+                         " s is out of range: allowed (0, inf), and at least the checkpoint's time");
+  std::function<void()> rewriteSceneIni;
+  if (options.duration) {
+    params.set("duration", formatShortest(*options.duration));
+    params.validateAll();
+    // keep scene.ini the record of the run: the new duration, and the scene's derived notes (written once
+    // the checkpoint has been checked against the run: a refused resume leaves scene.ini as it was)
+    rewriteSceneIni = [&params, ini, name = scene->name] {
+      std::ifstream old(ini);
+      std::string line, derived;
+      bool inDerived = false;
+      while (std::getline(old, line)) {
+        if (line.rfind("# derived", 0) == 0) inDerived = true;
+        if (inDerived) derived += line + "\n";
+      }
+      old.close();
+      params.writeIni(ini, "IceBond " ICEBOND_VERSION " scene '" + name + "' (duration extended by resume)");
+      std::ofstream(ini, std::ios::app) << "\n" << derived;
+    };
+  }
+  params.validateAll();
+  const int threads = options.threads > 0 ? options.threads : header.threads;
+  setThreadCount(threads);
+  RunContext ctx{params, dir, 0, threads, options.quiet, options.log, 0.0, scene->name, options.stability};
+  ctx.onResumeAccepted = rewriteSceneIni;
+  auto stepped = scene->makeStepped();
+  return resumeSteppedScene(*stepped, ctx);
 }
 
 }  // namespace icebond::scenes

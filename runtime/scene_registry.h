@@ -5,6 +5,7 @@
 #include <functional>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,5 +89,22 @@ struct SceneRegistrar {
 // Runs a scene as the CLI does (parameters already set): validates, creates outDir, writes
 // scene.ini, runs. Throws ParameterError on bad input.
 int runScene(const SceneDefinition& scene, Parameters& params, const RunContext& context);
+
+// The scene of that name [throws ParameterError listing the scenes].
+const SceneDefinition& findSceneOrThrow(const std::string& name);
+// The checks of `icebond run`'s options (--vtk-every, --threads, --checkpoint-every) [ParameterError].
+void checkRunOptions(const SceneDefinition& scene, int vtkEvery, int threads, double checkpointEvery);
+
+// `icebond resume DIR`: rebuilds the run's scene from DIR/scene.ini, loads DIR/checkpoint.bin and
+// continues, appending to the outputs (truncated to the checkpoint first). The CLI and the Python
+// module both run it. Returns the exit code as runSteppedScene does.
+struct ResumeOptions {
+  int threads = 0;                // 0: the checkpoint's (another count is not bitwise)
+  std::optional<double> duration; // a new total simulated time [s]; scene.ini is rewritten with it
+  bool stability = false;         // report the checkpointed state's stability limit and stop
+  bool quiet = false;
+  std::ostream* log = nullptr;
+};
+int resumeRun(const std::filesystem::path& dir, const ResumeOptions& options);
 
 }  // namespace icebond::scenes

@@ -5,6 +5,8 @@
 #include <iomanip>
 #include <stdexcept>
 
+#include "common/file_error.h"
+
 namespace icebond::scenes::vtk {
 
 std::size_t Field::tuples() const {
@@ -113,13 +115,13 @@ void fields(std::ostream& out, const char* tag, const std::vector<Field>& list, 
 
 std::ofstream open(const std::filesystem::path& file) {
   std::ofstream out(file, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write '" + file.string() + "'");
+  if (!out) throw FileError("cannot write '" + file.string() + "'");
   return out;
 }
 
 void close(std::ofstream& out, const std::filesystem::path& file) {
   out.close();
-  if (!out) throw std::runtime_error("writing '" + file.string() + "' failed (disk full?)");
+  if (!out) throw FileError("writing '" + file.string() + "' failed (disk full?)");
 }
 
 const char* kHeader = "<?xml version=\"1.0\"?>\n";

@@ -7,6 +7,7 @@
 
 #include "common/validation.h"
 #include "runtime/output.h"
+#include "common/file_error.h"
 
 namespace icebond::scenes {
 
@@ -17,7 +18,7 @@ std::vector<std::string> sparIceStatisticsColumns() {
 std::vector<QuantityStatistics> windowStatistics(const std::filesystem::path& csv,
                                                  const std::vector<std::string>& columns) {
   std::ifstream in(csv);
-  if (!in) throw std::runtime_error("cannot read the time series " + csv.string());
+  if (!in) throw FileError("cannot read the time series " + csv.string());
   std::string line;
   std::getline(in, line);
   std::vector<std::string> header;

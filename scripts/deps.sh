@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(g++ cmake make pkg-config libbullet-dev libeigen3-dev libboost-program-options-dev
           libgtest-dev libgmock-dev libbenchmark-dev libomp-dev python3-numpy python3-matplotlib
-          python3-scipy snakemake ffmpeg)
+          python3-scipy snakemake ffmpeg pybind11-dev python3-pybind11 python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -71,3 +71,17 @@ if(ICEBOND_FUZZ_SANITIZED AND NOT ICEBOND_SANITIZE AND CMAKE_CXX_COMPILER_ID MAT
   set_tests_properties(fuzz_parsers_sanitized PROPERTIES TIMEOUT 900 LABELS fuzz
                        ENVIRONMENT "ICEBOND_FUZZ_ITERATIONS=1000;ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()
+
+# The Python module (python/, docs/python.md): pytest over the build tree's package, one ctest per
+# file so that ctest -j runs them side by side; the CLI they compare with comes in ICEBOND_CLI.
+if(ICEBOND_BUILD_PYTHON)
+  file(GLOB _python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(_test ${_python_tests})
+    get_filename_component(_name ${_test} NAME_WE)
+    add_test(NAME python_${_name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${_test}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python_${_name} PROPERTIES TIMEOUT 300 LABELS python ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ICEBOND_CLI=$<TARGET_FILE:icebond>;OMP_WAIT_POLICY=passive;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()
