@@ -1,7 +1,7 @@
 # The Python module: the extension icebond._icebond (the scenes, the run loop and the world, linked
 # in whole as in the CLI) and the pure-Python package icebond/ around it. Both land in
 # ${PROJECT_BINARY_DIR}/python/icebond, so PYTHONPATH=<build>/python imports it from the build tree.
-pybind11_add_module(_icebond MODULE icebond_module.cpp)
+pybind11_add_module(_icebond MODULE icebond_module.cpp world_module.cpp)
 target_link_libraries(_icebond PRIVATE icebond_scenes)
 set(ICEBOND_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/icebond)
 set_target_properties(_icebond PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ICEBOND_PYTHON_PACKAGE_DIR})

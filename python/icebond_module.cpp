@@ -27,6 +27,8 @@
 namespace py = pybind11;
 using namespace icebond::scenes;
 
+void bindWorld(py::module_& m);  // world_module.cpp
+
 namespace {
 
 // The run's log (progress lines, notes, warnings) one line at a time: to the Python callback, or to
@@ -145,7 +147,8 @@ int runGuarded(py::object progress, Body&& body) {
 
 int runPython(const std::string& sceneName, const std::string& out,
               const std::vector<std::pair<std::string, std::string>>& values, const std::string& config,
-              int vtkEvery, int threads, double checkpointEvery, bool overwrite, bool quiet, py::object progress) {
+              int vtkEvery, int threads, double checkpointEvery, bool overwrite, bool quiet,
+              py::object progress) {
   // the checks and their order are `icebond run`'s (cli/main.cpp)
   const SceneDefinition& scene = findSceneOrThrow(sceneName);
   Parameters params;
@@ -163,8 +166,8 @@ int runPython(const std::string& sceneName, const std::string& out,
   });
 }
 
-int resumePython(const std::string& dir, int threads, std::optional<double> duration, bool stability, bool quiet,
-                 py::object progress) {
+int resumePython(const std::string& dir, int threads, std::optional<double> duration, bool stability,
+                 bool quiet, py::object progress) {
   if (dir.empty()) throw icebond::ParameterError("resume: give the run directory (icebond resume DIR)");
   return runGuarded(std::move(progress), [&](std::ostream* log) {
     ResumeOptions options;
@@ -179,9 +182,12 @@ int resumePython(const std::string& dir, int threads, std::optional<double> dura
 
 const char* kindName(Parameters::Kind kind) {
   switch (kind) {
-    case Parameters::Kind::Real: return "real";
-    case Parameters::Kind::Integer: return "integer";
-    case Parameters::Kind::Text: return "text";
+    case Parameters::Kind::Real:
+      return "real";
+    case Parameters::Kind::Integer:
+      return "integer";
+    case Parameters::Kind::Text:
+      return "text";
   }
   return "?";
 }
@@ -284,4 +290,5 @@ PYBIND11_MODULE(_icebond, m) {
   m.def("help_text", &helpText, py::arg("scene"));
   m.def("checkpoint_header", &checkpointInfo, py::arg("file"));
   m.def("thread_count", &threadCount, "OpenMP threads in force");
+  bindWorld(m);
 }

@@ -75,6 +75,9 @@ endif()
 # The Python module (python/, docs/python.md): pytest over the build tree's package, one ctest per
 # file so that ctest -j runs them side by side; the CLI they compare with comes in ICEBOND_CLI.
 if(ICEBOND_BUILD_PYTHON)
+  # the C++ example that examples/python/pile_in_ice.py mirrors, built in-tree to compare their CSVs
+  add_executable(pile_in_ice_example ${PROJECT_SOURCE_DIR}/examples/pile_in_ice/main.cpp)
+  target_link_libraries(pile_in_ice_example PRIVATE icebond_btx)
   file(GLOB _python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
   foreach(_test ${_python_tests})
     get_filename_component(_name ${_test} NAME_WE)
@@ -82,6 +85,6 @@ if(ICEBOND_BUILD_PYTHON)
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${_test}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(python_${_name} PROPERTIES TIMEOUT 300 LABELS python ENVIRONMENT
-      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ICEBOND_CLI=$<TARGET_FILE:icebond>;OMP_WAIT_POLICY=passive;PYTHONDONTWRITEBYTECODE=1")
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ICEBOND_CLI=$<TARGET_FILE:icebond>;ICEBOND_PILE_EXAMPLE=$<TARGET_FILE:pile_in_ice_example>;OMP_WAIT_POLICY=passive;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()

@@ -6,11 +6,11 @@
     icebond.parameters("spar-ice")          # every key: default, unit, range, help
     icebond.open_run("runs/old").resume(duration=20.0)
 """
-from ._icebond import CheckpointError, __version__
+from ._icebond import CheckpointError, World, __version__
 from . import _icebond
 from ._run import Run, open_run, parameters, run, scenes
 
-__all__ = ["run", "open_run", "parameters", "scenes", "Run", "CheckpointError", "__version__"]
+__all__ = ["run", "open_run", "parameters", "scenes", "Run", "World", "CheckpointError", "__version__"]
 
 
 def _scene_parameter_doc():
