@@ -5,7 +5,10 @@
 #include <pybind11/stl.h>
 
 #include <csignal>
+#include <algorithm>
+#include <cmath>
 #include <exception>
+#include <memory>
 #include <filesystem>
 #include <optional>
 #include <ostream>
@@ -180,6 +183,100 @@ int resumePython(const std::string& dir, int threads, std::optional<double> dura
   });
 }
 
+// A stepped scene (spar-ice, ...) whose time loop is the caller's: runSteppedScene's build, outputs
+// and samples, with step(n) and record() from Python. Without checkpoints or progress lines.
+class Scene {
+ public:
+  Scene(const std::string& sceneName, const std::string& out,
+        const std::vector<std::pair<std::string, std::string>>& values, int vtkEvery, int threads, bool overwrite,
+        py::object progress)
+      : m_definition(findSceneOrThrow(sceneName)),
+        m_buffer(std::make_unique<LineBuffer>(std::move(progress))),
+        m_log(m_buffer.get()),
+        m_ctx{m_params, out, vtkEvery, threads, true, &m_log, 0.0, m_definition.name},
+        m_threads(threads) {
+    if (!m_definition.makeStepped)
+      throw icebond::ParameterError("scene '" + m_definition.name +
+                                    "' is not a stepped scene: run it with icebond.run");
+    if (out.empty()) throw icebond::ParameterError("run: --out DIR is required");
+    checkRunOptions(m_definition, vtkEvery, threads, 0.0);
+    m_definition.declare(m_params);
+    for (const auto& [key, value] : values) m_params.set(key, value);
+    m_ctx.overwrite = overwrite;
+    m_scene = m_definition.makeStepped();
+    guarded([&] {
+      prepareRunFolder(m_definition, m_params, m_ctx);
+      m_scene->build(m_ctx);
+      m_scene->openOutputs(m_ctx, false);
+      m_scene->record(0);
+    });
+    m_totalSteps = std::lround(m_scene->duration() / m_scene->timeStep());
+    m_stepsPerSample = std::max(1L, std::lround(m_scene->outputInterval() / m_scene->timeStep()));
+  }
+
+  // n internal steps in C++ without the GIL (not past the scene's duration)
+  void step(long n) {
+    if (n < 0) throw icebond::ParameterError("step: n = " + std::to_string(n) + " must be >= 0");
+    if (m_step + n > m_totalSteps)
+      throw icebond::ParameterError("step: " + std::to_string(n) + " steps from step " + std::to_string(m_step) +
+                                    " go past the scene's " + std::to_string(m_totalSteps) + " (its duration)");
+    guarded([&] {
+      for (long k = 0; k < n; ++k) m_scene->step();
+    });
+    m_step += n;
+  }
+
+  // one output sample over the steps since the previous one (as the CLI's loop records them)
+  void record() {
+    guarded([&] {
+      m_scene->checkHealth();
+      m_scene->record(m_step - m_recorded);
+    });
+    m_recorded = m_step;
+  }
+
+  // the outputs flushed and summary.ini written (complete when the duration was reached)
+  void finish() {
+    guarded([&] {
+      m_scene->flushOutputs();
+      m_scene->writeSummary(m_ctx, m_step == m_totalSteps);
+    });
+  }
+
+  double time() const { return m_scene->time(); }
+  double timeStep() const { return m_scene->timeStep(); }
+  double duration() const { return m_scene->duration(); }
+  double outputInterval() const { return m_scene->outputInterval(); }
+  long stepCount() const { return m_step; }
+  long totalSteps() const { return m_totalSteps; }
+  long stepsPerSample() const { return m_stepsPerSample; }
+  std::string progressText() const { return m_scene->progressText(); }
+  std::string outDir() const { return m_ctx.outDir.string(); }
+
+ private:
+  // the GIL released and the run's thread count in force while C++ works
+  template <class F>
+  void guarded(F&& f) {
+    ThreadScope threads;
+    {
+      py::gil_scoped_release nogil;
+      setThreadCount(m_threads);
+      f();
+      m_log.flush();
+    }
+    if (m_buffer->error()) std::rethrow_exception(m_buffer->error());
+  }
+
+  const SceneDefinition& m_definition;
+  Parameters m_params;
+  std::unique_ptr<LineBuffer> m_buffer;
+  std::ostream m_log;
+  RunContext m_ctx;
+  int m_threads;
+  std::unique_ptr<SteppedScene> m_scene;
+  long m_step = 0, m_recorded = 0, m_totalSteps = 0, m_stepsPerSample = 1;
+};
+
 const char* kindName(Parameters::Kind kind) {
   switch (kind) {
     case Parameters::Kind::Real:
@@ -290,5 +387,22 @@ PYBIND11_MODULE(_icebond, m) {
   m.def("help_text", &helpText, py::arg("scene"));
   m.def("checkpoint_header", &checkpointInfo, py::arg("file"));
   m.def("thread_count", &threadCount, "OpenMP threads in force");
+  py::class_<Scene>(m, "Scene")
+      .def(py::init<const std::string&, const std::string&, const std::vector<std::pair<std::string, std::string>>&,
+                    int, int, bool, py::object>(),
+           py::arg("scene"), py::arg("out"), py::arg("values"), py::arg("vtk_every") = 0, py::arg("threads") = 0,
+           py::arg("overwrite") = false, py::arg("progress") = py::none())
+      .def("step", &Scene::step, py::arg("n") = 1)
+      .def("record", &Scene::record)
+      .def("finish", &Scene::finish)
+      .def_property_readonly("time", &Scene::time)
+      .def_property_readonly("time_step", &Scene::timeStep)
+      .def_property_readonly("duration", &Scene::duration)
+      .def_property_readonly("output_interval", &Scene::outputInterval)
+      .def_property_readonly("step_count", &Scene::stepCount)
+      .def_property_readonly("total_steps", &Scene::totalSteps)
+      .def_property_readonly("steps_per_sample", &Scene::stepsPerSample)
+      .def_property_readonly("progress_text", &Scene::progressText)
+      .def_property_readonly("out", &Scene::outDir);
   bindWorld(m);
 }

@@ -119,7 +119,7 @@ void claimOutputFolder(const std::filesystem::path& dir, bool overwrite, std::os
 }
 }  // namespace
 
-int runScene(const SceneDefinition& scene, Parameters& params, const RunContext& context) {
+void prepareRunFolder(const SceneDefinition& scene, const Parameters& params, const RunContext& context) {
   params.validateAll();
   claimOutputFolder(context.outDir, context.overwrite, context.log);
   std::filesystem::create_directories(context.outDir);
@@ -134,6 +134,10 @@ int runScene(const SceneDefinition& scene, Parameters& params, const RunContext&
   if (context.vtkEvery > 0 && !scene.writesVtk && context.log)
     *context.log << "warning: scene '" << scene.name << "' writes no VTK snapshots: --vtk-every " << context.vtkEvery
                  << " has no effect\n";
+}
+
+int runScene(const SceneDefinition& scene, Parameters& params, const RunContext& context) {
+  prepareRunFolder(scene, params, context);
   RunContext named = context;
   named.sceneName = scene.name;
   if (scene.makeStepped) return scene.run(named);  // stepped scenes checkpoint on a signal themselves

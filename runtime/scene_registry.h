@@ -89,6 +89,9 @@ struct SceneRegistrar {
 // Runs a scene as the CLI does (parameters already set): validates, creates outDir, writes
 // scene.ini, runs. Throws ParameterError on bad input.
 int runScene(const SceneDefinition& scene, Parameters& params, const RunContext& context);
+// Its first part: validates, claims and creates outDir (removing an earlier run's files with
+// context.overwrite), writes scene.ini. For a loop of one's own over a SteppedScene (the Python module).
+void prepareRunFolder(const SceneDefinition& scene, const Parameters& params, const RunContext& context);
 
 // The scene of that name [throws ParameterError listing the scenes].
 const SceneDefinition& findSceneOrThrow(const std::string& name);

@@ -8,9 +8,9 @@
 """
 from ._icebond import CheckpointError, World, __version__
 from . import _icebond
-from ._run import Run, open_run, parameters, run, scenes
+from ._run import Run, Scene, open_run, parameters, run, scenes
 
-__all__ = ["run", "open_run", "parameters", "scenes", "Run", "World", "CheckpointError", "__version__"]
+__all__ = ["run", "open_run", "parameters", "scenes", "Run", "Scene", "World", "CheckpointError", "__version__"]
 
 
 def _scene_parameter_doc():

@@ -11,7 +11,7 @@ import numpy as np
 
 from . import _icebond
 
-__all__ = ["run", "open_run", "parameters", "scenes", "Run"]
+__all__ = ["run", "open_run", "parameters", "scenes", "Run", "Scene"]
 
 
 def scenes():
@@ -104,11 +104,7 @@ def run(scene, out, *, threads=0, vtk_every=0, checkpoint_every=0.0, overwrite=F
     OSError for files (icebond.CheckpointError, a subclass, for checkpoints), RuntimeError when the
     run itself fails (a state that blew up; the outputs so far are kept).
     """
-    specs = {p["key"] for p in _icebond.parameters(scene)}
-    values = []
-    for name, value in params.items():
-        key = _cli_key(name, specs)
-        values.append((key, _value_text(key, value)))
+    values = _values(scene, params)
     if config is not None:
         config = os.fspath(config)
         if not os.path.isdir(config) and not os.access(config, os.R_OK):
@@ -120,6 +116,60 @@ def run(scene, out, *, threads=0, vtk_every=0, checkpoint_every=0.0, overwrite=F
     r = Run(out)
     r.exit_code = code
     return r
+
+
+def _values(scene, params):
+    specs = {p["key"] for p in _icebond.parameters(scene)}
+    values = []
+    for name, value in params.items():
+        key = _cli_key(name, specs)
+        values.append((key, _value_text(key, value)))
+    return values
+
+
+class Scene(_icebond.Scene):
+    """A stepped scene (spar-ice, free-decay, ...) whose time loop is yours.
+
+        sc = icebond.Scene("spar-ice", "runs/s", threads=1, duration=2.0)
+        while not sc.done:
+            sc.sample()                    # world.step(n) to the next output sample, then record()
+            ...                            # read sc.time, sc.progress_text, the growing CSVs
+        r = sc.finish()                    # summary.ini; a Run
+
+    The scene is built, its folder prepared (scene.ini) and its first sample written as
+    icebond.run does; step(n) runs n steps in C++ without the GIL; record() writes one output
+    sample over the steps since the previous one; the files equal icebond.run's when samples are
+    taken every steps_per_sample steps and at the end (run() does that). No checkpoints, no Ctrl-C
+    checkpoint: use icebond.run for those. Keywords and errors as in icebond.run.
+    """
+
+    def __init__(self, scene, out, *, threads=0, vtk_every=0, overwrite=False, progress=None, **params):
+        super().__init__(scene, os.fspath(out), _values(scene, params), vtk_every=vtk_every, threads=threads,
+                         overwrite=overwrite, progress=progress)
+
+    @property
+    def done(self):
+        """True once the scene's duration is reached."""
+        return self.step_count >= self.total_steps
+
+    def sample(self):
+        """Steps to the next output sample (or the end) and records it; returns the steps taken."""
+        n = min(self.steps_per_sample - self.step_count % self.steps_per_sample, self.total_steps - self.step_count)
+        self.step(n)
+        self.record()
+        return n
+
+    def run(self):
+        """Every remaining sample, then finish(): the CLI's loop from Python. Returns the Run."""
+        while not self.done:
+            self.sample()
+        return self.finish()
+
+    def finish(self):
+        """Flushes the outputs and writes summary.ini (complete when the duration was reached);
+        returns the Run of the folder."""
+        super().finish()
+        return Run(self.out)
 
 
 def open_run(directory):

@@ -115,3 +115,19 @@ def test_ctrl_c_mid_run_from_outside_then_resume(whole, tmp_path):
     assert "".join(rows) == "".join(text(whole, "timeseries.csv").decode().splitlines(keepends=True)[: len(rows)])
     bonds = text(r, "broken_bonds.csv").decode().splitlines(keepends=True)
     assert "".join(bonds) == "".join(text(whole, "broken_bonds.csv").decode().splitlines(keepends=True)[: len(bonds)])
+
+
+def test_a_python_driven_loop_gives_the_clis_files(whole, tmp_path):
+    # icebond.Scene: the time loop in Python, one step(n) per output sample, as runSteppedScene steps
+    sc = icebond.Scene("spar-ice", tmp_path / "loop", threads=1, progress=silent, duration=WHOLE, **SPAR)
+    assert sc.total_steps == 6000 and sc.steps_per_sample == 200 and sc.time == 0
+    times = []
+    while not sc.done:
+        sc.step(sc.steps_per_sample)
+        sc.record()
+        times.append(sc.time)
+    with pytest.raises(ValueError, match="go past the scene's 6000"):
+        sc.step(1)
+    r = sc.finish()
+    np.testing.assert_allclose(times, r.timeseries["time_s"][1:])
+    assert len(same_files(whole.dir, r.dir)) == 4  # timeseries, broken bonds, summary, scene.ini
