@@ -4,8 +4,8 @@
 #include <iomanip>
 #include <stdexcept>
 
-#include "runtime/vtk_xml.h"
 #include "common/file_error.h"
+#include "runtime/vtk_xml.h"
 
 namespace icebond::scenes {
 

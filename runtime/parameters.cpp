@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <map>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 #include "common/decimal.h"

@@ -160,7 +160,8 @@ const SceneDefinition& findSceneOrThrow(const std::string& name) {
 }
 
 void checkRunOptions(const SceneDefinition& scene, int vtkEvery, int threads, double checkpointEvery) {
-  if (vtkEvery < 0) throw ParameterError("parameter 'vtk-every' = " + std::to_string(vtkEvery) + " must be >= 0");
+  if (vtkEvery < 0)
+    throw ParameterError("parameter 'vtk-every' = " + std::to_string(vtkEvery) + " must be >= 0");
   if (threads < 0) throw ParameterError("parameter 'threads' = " + std::to_string(threads) + " must be >= 0");
   if (!(checkpointEvery >= 0.0 && checkpointEvery < 1e12))
     throw ParameterError("parameter 'checkpoint-every' = " + std::to_string(checkpointEvery) +

@@ -102,9 +102,9 @@ void checkRunOptions(const SceneDefinition& scene, int vtkEvery, int threads, do
 // continues, appending to the outputs (truncated to the checkpoint first). The CLI and the Python
 // module both run it. Returns the exit code as runSteppedScene does.
 struct ResumeOptions {
-  int threads = 0;                // 0: the checkpoint's (another count is not bitwise)
-  std::optional<double> duration; // a new total simulated time [s]; scene.ini is rewritten with it
-  bool stability = false;         // report the checkpointed state's stability limit and stop
+  int threads = 0;                 // 0: the checkpoint's (another count is not bitwise)
+  std::optional<double> duration;  // a new total simulated time [s]; scene.ini is rewritten with it
+  bool stability = false;          // report the checkpointed state's stability limit and stop
   bool quiet = false;
   std::ostream* log = nullptr;
 };

@@ -5,9 +5,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/file_error.h"
 #include "common/validation.h"
 #include "runtime/output.h"
-#include "common/file_error.h"
 
 namespace icebond::scenes {
 
