@@ -20,6 +20,7 @@
 #include "floater/floater.h"
 #include "ice/bond_failure.h"
 #include "ice/bond_system.h"
+#include "ice/ice_feed.h"
 #include "ice/ice_sheet.h"
 #include "ice/lattice_stability.h"
 #include "ice/material.h"
@@ -72,7 +73,8 @@ ice::Material namedMaterial(const py::object& material) {
 class World {
  public:
   World(double dt, const Vec3& gravity, bool water, double waterLevel, double waterDensity,
-        const Vec3& current, double dragCoefficient, int threads)
+        const Vec3& current, double dragCoefficient, bool periodicX, bool periodicY,
+        const std::array<double, 2>& boxLower, const std::array<double, 2>& boxUpper, int threads)
       : m_threads(threads) {
     btx::IceWorldConfig wc;
     wc.timeStep = dt;
@@ -82,6 +84,10 @@ class World {
     wc.particles.water.density = waterDensity;
     wc.particles.water.current = toEigen(current);
     wc.particles.water.dragCoefficient = dragCoefficient;
+    wc.particles.periodic.periodicX = periodicX;
+    wc.particles.periodic.periodicY = periodicY;
+    wc.particles.periodic.lower = {boxLower[0], boxLower[1]};
+    wc.particles.periodic.upper = {boxUpper[0], boxUpper[1]};
     wc.validate();
     if (threads < 0)
       throw ParameterError("parameter 'threads' = " + std::to_string(threads) + " must be >= 0");
@@ -209,7 +215,9 @@ class World {
       m_world->particles().addInteraction(m_bonds);
     }
     const ice::IceSheetInfo info = ice::buildIceSheet(m_world->particles(), *m_bonds, spec);
+    m_sheets.push_back(info);
     py::dict d;
+    d["sheet"] = m_sheets.size() - 1;
     d["first_particle"] = info.firstParticle;
     d["particles"] = info.particleCount;
     d["first_bond"] = info.firstBond;
@@ -224,6 +232,31 @@ class World {
     d["mass"] = info.mass;
     return d;
   }
+
+  // The ice feed (ice/ice_feed.h) on a sheet: its upstream columns driven at `speed`, new columns
+  // inserted behind them, particles beyond the removal limits removed. The particle arrays then change
+  // size as the world steps: they are given room ahead (see step), so a view's memory stays valid.
+  void addFeed(std::size_t sheet, double speed, int drivenColumns, bool pushAlongXOnly, bool insert,
+               double removeBeyondX, double removeBeyondAbsY) {
+    if (m_feed) throw ParameterError("this world has an ice feed already (one per world)");
+    if (sheet >= m_sheets.size())
+      throw ParameterError("no ice sheet " + std::to_string(sheet) + " in this world (it has " +
+                           std::to_string(m_sheets.size()) + ")");
+    refuseWhileViewed("add an ice feed");
+    ice::IceFeedConfig fc;
+    fc.speed = speed;
+    fc.drivenColumns = drivenColumns;
+    fc.pushAlongXOnly = pushAlongXOnly;
+    fc.insert = insert;
+    fc.removeBeyondX = removeBeyondX;
+    fc.removeBeyondAbsY = removeBeyondAbsY;
+    auto feed = std::make_shared<ice::IceFeed>(fc, m_bonds);
+    feed->attachSheet(m_world->particles(), m_sheets[sheet]);
+    m_world->particles().addInteraction(feed);
+    m_feed = feed;
+    makeRoom();
+  }
+  const ice::IceFeed* feed() const { return m_feed.get(); }
 
   // Replaces every particle's position or velocity (n x 3, or one row for all).
   void setVectors(std::vector<Eigen::Vector3d>& target,
@@ -254,11 +287,22 @@ class World {
       constexpr long kChunk = 1000;
       for (long done = 0; done < n;) {
         const long chunk = std::min(kChunk, n - done);
+        long stepped = 0;
         {
           py::gil_scoped_release nogil;
-          for (long k = 0; k < chunk; ++k) m_world->step();
+          // with a feed, a step may append a column: never beyond the arrays' capacity, so they never move
+          while (stepped < chunk && hasRoom()) {
+            m_world->step();
+            ++stepped;
+          }
         }
-        done += chunk;
+        done += stepped;
+        if (stepped < chunk) {
+          refuseWhileViewed(("grow the particle arrays for the feed's next column (after " +
+                             std::to_string(done) + " of " + std::to_string(n) + " steps)")
+                                .c_str());
+          makeRoom();
+        }
         if (done < n && PyErr_CheckSignals() != 0) throw py::error_already_set();
       }
     } catch (...) {
@@ -266,6 +310,19 @@ class World {
       throw;
     }
     if (m_threads > 0) scenes::setThreadCount(before);
+  }
+
+  // room for the feed's next column in every particle array (one column per step at most)
+  bool hasRoom() const {
+    if (!m_feed) return true;
+    const auto& st = m_world->particles().store();
+    const std::size_t need = st.size() + std::max<std::size_t>(m_feed->columnSize(), 1) + 64;
+    return st.position.capacity() >= need && st.velocity.capacity() >= need &&
+           st.angularVelocity.capacity() >= need && st.radius.capacity() >= need && st.id.capacity() >= need;
+  }
+  void makeRoom() {
+    auto& st = m_world->particles().store();
+    st.reserve(2 * (st.size() + m_feed->columnSize()) + 256);
   }
 
   btRigidBody& body(int handle) const {
@@ -327,6 +384,8 @@ class World {
   mooring::MooringSystem* m_mooring = nullptr;
   std::size_t m_eventCursor = 0;
   std::vector<py::weakref> m_views;
+  std::vector<ice::IceSheetInfo> m_sheets;
+  std::shared_ptr<ice::IceFeed> m_feed;
   int m_threads = 0;
 };
 
@@ -379,13 +438,26 @@ void bindWorld(py::module_& m) {
 contact and a floater, stepped in C++ (docs/python.md, "Stepping a world").
 
 World(dt=5e-5, gravity=(0, 0, -9.80665), water=False, water_level=0, water_density=1025,
-      current=(0, 0, 0), drag_coefficient=0.5, threads=0)
+      current=(0, 0, 0), drag_coefficient=0.5, periodic_x=False, periodic_y=False,
+      box_lower=(0, 0), box_upper=(0, 0), threads=0)
 Particle material 0 is the default ice (set_material changes it). Bodies are handles (ints).)doc")
-      .def(py::init<double, const Vec3&, bool, double, double, const Vec3&, double, int>(),
+      .def(py::init<double, const Vec3&, bool, double, double, const Vec3&, double, bool, bool,
+                    const std::array<double, 2>&, const std::array<double, 2>&, int>(),
            py::arg("dt") = 5e-5, py::arg("gravity") = Vec3{0.0, 0.0, -9.80665}, py::arg("water") = false,
            py::arg("water_level") = 0.0, py::arg("water_density") = 1025.0,
            py::arg("current") = Vec3{0.0, 0.0, 0.0}, py::arg("drag_coefficient") = 0.5,
-           py::arg("threads") = 0)
+           py::arg("periodic_x") = false, py::arg("periodic_y") = false,
+           py::arg("box_lower") = std::array<double, 2>{0.0, 0.0},
+           py::arg("box_upper") = std::array<double, 2>{0.0, 0.0}, py::arg("threads") = 0)
+      .def(
+          "add_feed", &World::addFeed, py::arg("sheet") = 0, py::arg("speed") = 0.5,
+          py::arg("driven_columns") = 2, py::arg("push_along_x_only") = false, py::arg("insert") = true,
+          py::arg("remove_beyond_x") = 1e300, py::arg("remove_beyond_abs_y") = 1e300,
+          R"doc(add_feed(sheet=0, speed=0.5, driven_columns=2, push_along_x_only=False, insert=True, remove_beyond_x=1e300, remove_beyond_abs_y=1e300): the ice feed on sheet `sheet` (add_ice_sheet's 'sheet'): its upstream columns driven at speed [m/s] along +x, new columns inserted behind them, particles beyond x (and |y|) removed [m]. The particle count then changes as the world steps.)doc")
+      .def_property_readonly("fed_particles",
+                             [](World& w) { return w.feed() ? w.feed()->fedParticles() : 0; })
+      .def_property_readonly("removed_particles",
+                             [](World& w) { return w.feed() ? w.feed()->removedParticles() : 0; })
       .def(
           "set_material", &World::setMaterial, py::arg("index") = 0, py::arg("fields") = py::dict(),
           R"doc(set_material(index=0, fields={}): particle material `index` from the default ice with fields replaced (youngs_modulus [Pa], poisson_ratio, density [kg/m^3], restitution, friction).)doc")

@@ -128,3 +128,36 @@ def test_a_floater_from_its_definition_file():
     assert len(tensions) > 0 and np.all(tensions > 0)
     force, _ = w.ice_wrench(hull)
     np.testing.assert_array_equal(force, 0)  # no ice
+
+
+def test_a_feed_changes_the_particle_count_and_views_stay_valid():
+    # a periodic strip drifting at 10 m/s, fed upstream and removed past x = -0.5 m
+    w = icebond.World(water=True, current=(10.0, 0, 0), threads=1, periodic_y=True, box_lower=(-100, -1.5),
+                      box_upper=(100, 1.5))
+    s = w.add_ice_sheet(thickness=1.0, length_x=3.0, width_y=3.0, origin=(-4.0, -1.5))
+    w.set_velocities((10.0, 0.0, 0.0))
+    w.set_time_step(w.stable_time_step())
+    w.add_feed(s["sheet"], speed=10.0, remove_beyond_x=-0.5)
+    ids = w.ids
+    n = len(ids)
+    w.step(3000)
+    assert w.fed_particles > 0 and w.removed_particles > 0 and w.particle_count != n
+    assert len(ids) == n and not np.array_equal(ids, np.arange(n))  # the rows of the moment, renumbered
+    np.testing.assert_array_equal(w.ids, np.sort(w.ids))  # survivors keep their order, new ids at the end
+
+
+def test_growing_past_the_room_the_feed_was_given_is_refused_while_a_view_exists():
+    w = icebond.World(water=True, current=(10.0, 0, 0), threads=1, periodic_y=True, box_lower=(-100, -1.5),
+                      box_upper=(100, 1.5))
+    s = w.add_ice_sheet(thickness=1.0, length_x=3.0, width_y=3.0, origin=(-4.0, -1.5))
+    w.set_velocities((10.0, 0.0, 0.0))
+    w.set_time_step(w.stable_time_step())
+    w.add_feed(s["sheet"], speed=10.0)  # nothing removed: the sheet grows
+    pos = w.positions
+    with pytest.raises(BufferError, match="feed's next column"):
+        w.step(100000)
+    stopped = w.step_count
+    assert 0 < stopped < 100000
+    del pos
+    w.step(2000)
+    assert w.step_count == stopped + 2000
