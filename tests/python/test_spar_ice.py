@@ -87,6 +87,22 @@ def test_a_callback_that_raises_stops_the_run_with_a_checkpoint(tmp_path):
     assert r.checkpoint is not None and r.complete is False and r.summary["simulated_s"] == 0
 
 
+def test_sigterm_checkpoints_then_ends_the_process_as_the_clis_exit(tmp_path):
+    # Python's SIGTERM disposition is the default one: after the checkpoint it ends the process
+    out = tmp_path / "term"
+    script = f"import icebond; icebond.run('spar-ice', {str(out)!r}, threads=1, progress=lambda l: None, " \
+             f"duration=100, **{SPAR!r}); print('not reached')"
+    child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+    csv = out / "timeseries.csv"
+    deadline = time.monotonic() + 60
+    while not (csv.exists() and csv.read_text().count("\n") >= 3) and time.monotonic() < deadline:
+        time.sleep(0.01)
+    child.send_signal(signal.SIGTERM)
+    assert child.communicate(timeout=60)[0] == "" and child.returncode == -signal.SIGTERM
+    r = icebond.open_run(out)
+    assert r.checkpoint is not None and r.complete is False
+
+
 def test_ctrl_c_mid_run_from_outside_then_resume(whole, tmp_path):
     # a real Ctrl-C: SIGINT to a Python process running a long spar-ice, once it has written rows
     out = tmp_path / "long"

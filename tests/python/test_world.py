@@ -161,3 +161,16 @@ def test_growing_past_the_room_the_feed_was_given_is_refused_while_a_view_exists
     del pos
     w.step(2000)
     assert w.step_count == stopped + 2000
+
+
+def test_ctrl_c_stops_a_long_step_between_chunks():
+    import os
+    import signal
+
+    w, _, _ = sheet_on_pile()
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        w.step(10**8)
+    timer.join()
+    assert 0 < w.step_count < 10**8 and w.step_count % 1000 == 0
