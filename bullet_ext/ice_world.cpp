@@ -1,5 +1,7 @@
 #include "bullet_ext/ice_world.h"
 
+#include <iostream>
+
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
 
@@ -266,6 +268,8 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
     IceBody::ThreadPart& part = b.parts[std::size_t(self)];
     Wrench wrench;
     std::size_t contacts = 0;
+    const bool firstStep = m_stepCount == 0;
+    double startOverlap = 0.0;  // this thread's largest overlap / radius at the first step
     // Touching candidates go into a batch for the vectorised law (ice/surface_contact_batch.h); the
     // loads are summed from it lane by lane, in candidate order, and through plain doubles: adding a
     // law's result kept in Eigen's 3-vectors to force[i] and torque[i] stalled on store forwarding
@@ -304,6 +308,7 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
       auto touch = [&](std::uint32_t i, double overlap, const Eigen::Vector3d& normal) {
         const Eigen::Vector3d& centre = store.position[i];
         const double radius = store.radius[i];
+        if (firstStep) startOverlap = std::max(startOverlap, overlap / radius);
         const Eigen::Vector3d spring = b.previousSpring(i, leafIndex);
         const Eigen::Vector3d arm = -(radius - 0.5 * overlap) * normal;  // centre -> contact
         const Eigen::Vector3d point = centre + arm;
@@ -351,6 +356,10 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
     if (batch.count > 0) flush();
     part.wrench = wrench;
     part.contacts = contacts;
+    if (firstStep && startOverlap > 0.0) {
+#pragma omp critical(icebond_start_overlap)
+      noteStartOverlap(startOverlap, "a body");
+    }
     // every thread has read the previous step's history: forget it (every list, also those of
     // threads beyond this team), then index this step's, each thread its own particles
 #pragma omp barrier
@@ -395,6 +404,7 @@ void IceWorld::step() {
   // phase 5: ice against Bullet bodies
   computeBodyContacts(dt);
   lap(PhaseTimings::Bodies);
+  if (m_stepCount == 0) checkStartOverlaps();
   // phase 7: hull loads
   for (auto& p : m_participants) p->computeLoads(*this, dt);
   lap(PhaseTimings::Participants);
@@ -434,6 +444,27 @@ void IceWorld::step() {
   lap(PhaseTimings::Commit);
   if (m_config.finiteCheckInterval > 0 && m_stepCount % std::uint64_t(m_config.finiteCheckInterval) == 0)
     m_particles.checkFinite(m_time);
+}
+
+// Once, at the first step: the particle pairs of the neighbour list (bonded pairs, at their rest length,
+// are not in it) and the body contacts noted by computeBodyContacts. A warning, not an error: a user may
+// mean it (a pre-stressed packing), but 0.3 m of overlap gave 115 MN at the first step without a word.
+void IceWorld::checkStartOverlaps() {
+  const auto& store = m_particles.store();
+  const auto& list = m_particles.neighbors();
+  const auto& first = list.pairFirst();
+  const auto& partner = list.partner();
+  for (std::size_t k = 0; k < partner.size(); ++k) {
+    const std::uint32_t i = first[k], j = partner[k];
+    const double d = m_config.particles.periodic.minimumImage(store.position[i] - store.position[j]).norm();
+    const double overlap = store.radius[i] + store.radius[j] - d;
+    if (overlap > 0) noteStartOverlap(overlap / std::min(store.radius[i], store.radius[j]), "another particle");
+  }
+  if (m_startOverlap > kStartOverlapWarning)
+    std::cerr << "icebond: warning: at the first step a particle overlaps " << m_startOverlapWith << " by "
+              << m_startOverlap << " of its radius (more than " << kStartOverlapWarning
+              << "): its contact starts with a large force; place the ice clear of the bodies and of itself "
+                 "(docs/api.md, \"What a C++ author trips on\")\n";
 }
 
 int IceWorld::stepSimulation(btScalar timeStep, int, btScalar) {

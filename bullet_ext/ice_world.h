@@ -67,6 +67,10 @@ struct BulletCore {
 };
 }  // namespace detail
 
+// A particle overlapping a body or another particle by more than this fraction of its radius at the
+// first step is warned about, once (IceWorld::step).
+constexpr double kStartOverlapWarning = 0.1;
+
 class IceWorld : private detail::BulletCore, public btDiscreteDynamicsWorld {
  public:
   explicit IceWorld(IceWorldConfig config = {});
@@ -143,6 +147,14 @@ class IceWorld : private detail::BulletCore, public btDiscreteDynamicsWorld {
   std::uint64_t m_stepCount = 0;
   double m_stepRemainder = 0.0;
   PhaseTimings m_timings;
+  // the largest overlap / radius of a particle on a body or another particle at the first step: a
+  // placement mistake (a sheet built into a shape) that the contact law turns into huge forces
+  double m_startOverlap = 0.0;
+  const char* m_startOverlapWith = "";
+  void noteStartOverlap(double ratio, const char* with) {
+    if (ratio > m_startOverlap) m_startOverlap = ratio, m_startOverlapWith = with;
+  }
+  void checkStartOverlaps();
 };
 
 }  // namespace icebond::btx

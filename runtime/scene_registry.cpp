@@ -104,7 +104,8 @@ const char* const kRunOutputs[] = {"scene.ini",           "summary.ini",       "
 
 // A folder that holds a run is not reused silently: its files would be mixed with the new run's (a
 // broken-bond log of another scene beside the new one), or a checkpointed run lost.
-void claimOutputFolder(const std::filesystem::path& dir, bool overwrite, std::ostream* log) {
+// (removeOld = false: only the refusal, nothing removed)
+void claimOutputFolder(const std::filesystem::path& dir, bool overwrite, std::ostream* log, bool removeOld = true) {
   if (!std::filesystem::is_directory(dir)) return;
   std::string found;
   for (const char* marker : kRunMarkers)
@@ -113,6 +114,7 @@ void claimOutputFolder(const std::filesystem::path& dir, bool overwrite, std::os
   if (!overwrite)
     throw ParameterError("--out " + dir.string() + " holds a run (" + found + "): continue it with `icebond resume " +
                          dir.string() + "`, give another --out, or give --overwrite to replace it");
+  if (!removeOld) return;
   int removed = 0;
   for (const char* name : kRunOutputs) removed += std::filesystem::remove(dir / name) ? 1 : 0;
   if (log) *log << "note: --overwrite: removed " << removed << " output file(s) of the earlier run in " << dir.string() << "\n";
@@ -137,10 +139,20 @@ void prepareRunFolder(const SceneDefinition& scene, const Parameters& params, co
 }
 
 int runScene(const SceneDefinition& scene, Parameters& params, const RunContext& context) {
-  prepareRunFolder(scene, params, context);
   RunContext named = context;
   named.sceneName = scene.name;
-  if (scene.makeStepped) return scene.run(named);  // stepped scenes checkpoint on a signal themselves
+  if (scene.makeStepped) {
+    // every input is checked, the scene built, before the output folder is created or changed: a floater,
+    // MoorDyn or domain error leaves no scene.ini and no empty CSVs (and --overwrite removes nothing)
+    params.validateAll();
+    claimOutputFolder(context.outDir, context.overwrite, context.log, /*removeOld=*/false);
+    SignalGuard guard;  // from the start: an interrupt while building stops at step 0 with a checkpoint
+    const std::unique_ptr<SteppedScene> stepped = scene.makeStepped();
+    stepped->build(named);
+    prepareRunFolder(scene, params, context);
+    return runBuiltSteppedScene(*stepped, named);
+  }
+  prepareRunFolder(scene, params, context);
   SignalGuard guard;
   const int code = scene.run(named);
   if (pendingSignal() != 0) {

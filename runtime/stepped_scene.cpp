@@ -135,6 +135,10 @@ std::filesystem::path checkpointPath(const std::filesystem::path& outDir) { retu
 int runSteppedScene(SteppedScene& scene, const RunContext& ctx) {
   SignalGuard guard;  // from the start: an interrupt while building stops at step 0 with a checkpoint
   scene.build(ctx);
+  return runBuiltSteppedScene(scene, ctx);
+}
+
+int runBuiltSteppedScene(SteppedScene& scene, const RunContext& ctx) {
   scene.openOutputs(ctx, false);
   DriverState d;
   d.nextCheckpoint = ctx.checkpointEvery;

@@ -52,6 +52,9 @@ class SteppedScene {
 
 // Runs a scene from t = 0 into ctx.outDir. Returns the exit code (0; 130/143 after SIGINT/SIGTERM).
 int runSteppedScene(SteppedScene& scene, const RunContext& ctx);
+// The same for a scene already built (runScene builds it before it writes anything, so that a bad input
+// leaves no output folder); the caller holds the SignalGuard.
+int runBuiltSteppedScene(SteppedScene& scene, const RunContext& ctx);
 // Continues the run in ctx.outDir from its checkpoint (the scene built from the run's scene.ini, whose
 // duration may have been extended).
 int resumeSteppedScene(SteppedScene& scene, const RunContext& ctx);

@@ -496,6 +496,18 @@ void SparIceScene::build(const RunContext& ctx) {
   }
   m_world = std::make_unique<btx::IceWorld>(wc);
   auto& ps = m_world->particles();
+  if (periodic) {
+    // the neighbour grid needs 3 cells (2 radii + skin each) across a periodic axis: checked here, before
+    // any output, not at the first step
+    const double skin = wc.particles.skin < 0.0 ? 0.1 * r : wc.particles.skin;  // ParticleSystem::prepare's choice
+    const double cell = 2.0 * r + skin;
+    if (m_domain.width < 3.0 * cell)
+      throw ParameterError("parameter 'domain-width' = " + p.getText("domain-width") + " m (" +
+                           formatShortest(m_domain.width) + " m in whole lattice rows) is too narrow for the periodic "
+                           "box: at least 3 neighbour cells of " +
+                           formatShortest(cell) + " m (2 radii + skin); allowed [" + formatShortest(3.0 * cell) +
+                           ", inf)");
+  }
   ice::Material iceMaterial = readMaterial(p, "ice", "ice");
   const BondChoice bond = chooseBonds(p, m_log);
   if (bond.macro) iceMaterial.youngsModulus = bond.elasticModulus;  // as in the calibration's beam

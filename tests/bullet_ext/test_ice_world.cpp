@@ -239,3 +239,36 @@ TEST(IceWorld, BodyContactHistoryCarriesOverAnyChangeOfThreadTeam) {
   EXPECT_NEAR(mixed.wrench.force.z(), one.wrench.force.z(), 1e-12 * std::abs(one.wrench.force.z()));
   EXPECT_NEAR(mixed.wrench.force.x(), one.wrench.force.x(), 1e-9 * std::abs(one.wrench.force.z()));
 }
+
+// A placement mistake is named (issue 28 item 26): a particle that starts inside a body, or inside another
+// particle, by more than a tenth of its radius gives one warning on stderr at the first step (and none
+// later); particles that only touch give none.
+TEST(IceWorld, WarnsOnceOfParticlesStartingDeepInABodyOrEachOther) {
+  auto firstSteps = [](double planeOverlap, double pairOverlap) {
+    IceWorldConfig c;
+    c.timeStep = 1e-5;
+    c.particles.gravity.setZero();
+    IceWorld world(c);
+    world.setGravity(btVector3(0, 0, 0));
+    const ice::Material ice = ice::defaultIce();
+    world.particles().setMaterial(0, ice);
+    btTransform pose;
+    pose.setIdentity();
+    world.createBody(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), BodyKind::Static, 0, pose, &ice);
+    const double r = 0.38;
+    world.particles().addParticle({0, 0, r - planeOverlap}, r);
+    world.particles().addParticle({5, 0, 2}, r);
+    world.particles().addParticle({5 + 2 * r - pairOverlap, 0, 2}, r);
+    ::testing::internal::CaptureStderr();
+    for (int k = 0; k < 3; ++k) world.step();
+    return ::testing::internal::GetCapturedStderr();
+  };
+  const std::string deepInPlane = firstSteps(0.3 * 0.38, 0.0);
+  EXPECT_NE(deepInPlane.find("warning: at the first step a particle overlaps a body by 0.3"), std::string::npos)
+      << deepInPlane;
+  EXPECT_EQ(deepInPlane.find("warning", deepInPlane.find("warning") + 1), std::string::npos) << "once: " << deepInPlane;
+  const std::string deepInEachOther = firstSteps(0.0, 0.2 * 0.38);
+  EXPECT_NE(deepInEachOther.find("overlaps another particle by 0.2"), std::string::npos) << deepInEachOther;
+  EXPECT_EQ(firstSteps(0.0, 0.0), "") << "touching is not overlapping";
+  EXPECT_EQ(firstSteps(0.05 * 0.38, 0.05 * 0.38), "") << "a twentieth of a radius is below the warning";
+}

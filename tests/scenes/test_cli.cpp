@@ -293,3 +293,33 @@ TEST(Cli, ConfigFilesAndSetFollowOneRule) {
   EXPECT_FALSE(fs::exists(out / "run2"));
   fs::remove_all(out);
 }
+
+// Every input is checked before the output folder is created or written (issue 28 item 6): a domain too
+// narrow, a floater file that does not exist, a MoorDyn file with an error, each exits 2 and leaves no
+// folder; and over an earlier run with --overwrite, a refused input removes nothing of it.
+TEST(Cli, BadInputLeavesNoOutputFolder) {
+  const fs::path bad = tempDir("bad_input");
+  fs::create_directories(bad);
+  std::ofstream(bad / "broken.dat") << "MoorDyn v2\n---------------------- LINE TYPES ----\nnot a table\n";
+  const std::string cases[] = {
+      "run spar-ice --set domain-width=0.5",
+      "run free-decay --set floater=" + (bad / "no_such_floater.ini").string(),
+      "run mooring --set moordyn=" + (bad / "broken.dat").string(),
+  };
+  int k = 0;
+  for (const std::string& c : cases) {
+    const fs::path out = bad / ("out" + std::to_string(k++));
+    const CliResult r = cli(c + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << c << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << c << ": the refused run wrote " << out;
+  }
+  // an earlier run, then a refused one over it with --overwrite: the earlier run stays whole
+  const fs::path run = bad / "earlier";
+  ASSERT_EQ(cli("run impact -q --out " + run.string()).code, 0);
+  const std::string before = icebond::testing::fileText(run / "timeseries.csv");
+  const CliResult r = cli("run impact -q --overwrite --set dt=1e-3 --out " + run.string());  // refused in build()
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(icebond::testing::fileText(run / "timeseries.csv"), before);
+  EXPECT_TRUE(fs::exists(run / "summary.ini"));
+  fs::remove_all(bad);
+}
