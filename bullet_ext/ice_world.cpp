@@ -271,6 +271,7 @@ void IceWorld::contactOneBody(IceBody& b, double dt) {
     // law's result kept in Eigen's 3-vectors to force[i] and torque[i] stalled on store forwarding
     // (two 8-byte stores read back as one 16-byte load), ~40 % of the scalar contact's samples.
     ice::SurfaceContactBatch batch;
+    batch.tangentialLaw = ice::tangentialLawOf(m_particles.config().restitutionModel);
     double* __restrict forces = reinterpret_cast<double*>(store.force.data());
     double* __restrict torques = reinterpret_cast<double*>(store.torque.data());
     auto flush = [&] {

@@ -10,6 +10,20 @@
 
 namespace icebond::ice {
 
+// How the tangential force meets the Coulomb cap (docs/contact.md).
+enum class TangentialLaw : int {
+  // IceBond's default (and LAMMPS' gran/hertz/history): the damped force -kt s - gamma_t vt is capped
+  // at mu |Fn|, and on the cap the spring is put back so that -kt s - gamma_t vt equals the capped force.
+  CapOfDampedForce = 0,
+  // LIGGGHTS' `tangential history`: the contact slides when the spring force kt |s| exceeds mu |Fn|;
+  // then the spring is scaled back onto the cone and Ft = -kt s, with no damping; while it sticks,
+  // Ft = -kt s - gamma_t vt, not capped.
+  LiggghtsSpringCap = 1,
+};
+inline TangentialLaw tangentialLawOf(RestitutionModel model) {
+  return model == RestitutionModel::LiggghtsUnclipped ? TangentialLaw::LiggghtsSpringCap : TangentialLaw::CapOfDampedForce;
+}
+
 // Effective (pair) coefficients; computed once per material pair, the radius/mass part per contact.
 struct HertzPairMaterial {
   double effectiveYoung = 0.0;  // Y* [Pa]
@@ -20,6 +34,8 @@ struct HertzPairMaterial {
   // lowest normal force [N]: 0 (repulsive only, the default), or -infinity (RestitutionModel::
   // LiggghtsUnclipped: the damped force may pull)
   double normalForceFloor = 0.0;
+  // the tangential rule (TangentialLaw below): LIGGGHTS' with RestitutionModel::LiggghtsUnclipped
+  TangentialLaw tangentialLaw = TangentialLaw::CapOfDampedForce;
 };
 
 // Combines two materials; e and mu are those of the pair (here: the mean of the two, which
@@ -35,6 +51,7 @@ inline HertzPairMaterial combineMaterials(const Material& a, const Material& b, 
   p.friction = pairFriction;
   p.shearToNormalStiffnessRoot = std::sqrt(4.0 * p.effectiveShear / p.effectiveYoung);
   p.normalForceFloor = model == RestitutionModel::LiggghtsUnclipped ? -std::numeric_limits<double>::infinity() : 0.0;
+  p.tangentialLaw = tangentialLawOf(model);
   return p;
 }
 
@@ -79,7 +96,10 @@ struct HertzCoefficients {
 
 // Part 2: forces from the coefficients, the geometry and the relative velocity of the contact
 // points; the spring (sx, sy, sz) is updated in place; sliding is 1 when the Coulomb cap was
-// active, else 0. normalFloor: HertzPairMaterial::normalForceFloor.
+// active, else 0. normalFloor: HertzPairMaterial::normalForceFloor. The tangential rule is a template
+// argument (HertzPairMaterial::tangentialLaw): the batched kernels pick one build per batch, so each
+// rule's loop stays free of the other's operations and the default's is what it was.
+template <TangentialLaw Law = TangentialLaw::CapOfDampedForce>
 [[gnu::always_inline]] inline void hertzMindlinForces(const HertzCoefficients& c, double friction, double normalFloor,
                                                       double overlap,
                                                       double nx, double ny, double nz, double vx, double vy,
@@ -104,22 +124,39 @@ struct HertzCoefficients {
   sy = (sy - along * ny) * keep + ty * dt;
   sz = (sz - along * nz) * keep + tz * dt;
 
-  // Ft = -kt s - gamma_t vt, capped at mu Fn; on the cap the spring is put back on the cone
-  // (-kt s - gamma_t vt = Ft): one division gives both ftMax/|Ft| and 1/kt
-  double gx = -c.kt * sx - c.gammaT * tx, gy = -c.kt * sy - c.gammaT * ty, gz = -c.kt * sz - c.gammaT * tz;
   const double ftMax = friction * std::abs(fn);  // |Fn|: = Fn for the repulsive-only law
-  const double ft2 = gx * gx + gy * gy + gz * gz;
-  const bool slides = ft2 > ftMax * ftMax;
-  const double ftNorm = std::sqrt(ft2);
-  const double inverse = 1.0 / (slides ? ftNorm * c.kt : 1.0);
-  const double capScale = ftMax * c.kt * inverse;  // ftMax / |Ft|
-  const double inverseKt = ftNorm * inverse;       // 1 / kt
-  gx = slides ? gx * capScale : gx;
-  gy = slides ? gy * capScale : gy;
-  gz = slides ? gz * capScale : gz;
-  sx = slides ? -(gx + c.gammaT * tx) * inverseKt : sx;
-  sy = slides ? -(gy + c.gammaT * ty) * inverseKt : sy;
-  sz = slides ? -(gz + c.gammaT * tz) * inverseKt : sz;
+  double gx, gy, gz;
+  bool slides;
+  if constexpr (Law == TangentialLaw::CapOfDampedForce) {
+    // Ft = -kt s - gamma_t vt, capped at mu Fn; on the cap the spring is put back on the cone
+    // (-kt s - gamma_t vt = Ft): one division gives both ftMax/|Ft| and 1/kt
+    gx = -c.kt * sx - c.gammaT * tx, gy = -c.kt * sy - c.gammaT * ty, gz = -c.kt * sz - c.gammaT * tz;
+    const double ft2 = gx * gx + gy * gy + gz * gz;
+    slides = ft2 > ftMax * ftMax;
+    const double ftNorm = std::sqrt(ft2);
+    const double inverse = 1.0 / (slides ? ftNorm * c.kt : 1.0);
+    const double capScale = ftMax * c.kt * inverse;  // ftMax / |Ft|
+    const double inverseKt = ftNorm * inverse;       // 1 / kt
+    gx = slides ? gx * capScale : gx;
+    gy = slides ? gy * capScale : gy;
+    gz = slides ? gz * capScale : gz;
+    sx = slides ? -(gx + c.gammaT * tx) * inverseKt : sx;
+    sy = slides ? -(gy + c.gammaT * ty) * inverseKt : sy;
+    sz = slides ? -(gz + c.gammaT * tz) * inverseKt : sz;
+  } else {
+    // LIGGGHTS: the spring force -kt s alone meets the cap; sliding, the spring is scaled onto the
+    // cone (s ftMax/(kt |s|)) and the force is the scaled spring's, undamped; sticking, it is damped
+    const double sx0 = -c.kt * sx, sy0 = -c.kt * sy, sz0 = -c.kt * sz;
+    const double fs2 = sx0 * sx0 + sy0 * sy0 + sz0 * sz0;
+    slides = fs2 > ftMax * ftMax;
+    const double ratio = ftMax / (slides ? std::sqrt(fs2) : 1.0);  // ftMax / (kt |s|) when sliding
+    gx = slides ? sx0 * ratio : sx0 - c.gammaT * tx;
+    gy = slides ? sy0 * ratio : sy0 - c.gammaT * ty;
+    gz = slides ? sz0 * ratio : sz0 - c.gammaT * tz;
+    sx = slides ? sx * ratio : sx;
+    sy = slides ? sy * ratio : sy;
+    sz = slides ? sz * ratio : sz;
+  }
   fx = fn * nx + gx;
   fy = fn * ny + gy;
   fz = fn * nz + gz;
@@ -140,9 +177,15 @@ inline ContactOutput hertzMindlinContact(const HertzPairMaterial& pm, double eff
   ContactOutput out;
   double sliding = 0.0;
   const HertzCoefficients c = hertzCoefficients(pm, effectiveRadius, effectiveMass, overlap);
-  hertzMindlinForces(c, pm.friction, pm.normalForceFloor, overlap, normal.x(), normal.y(), normal.z(), relativeVelocity.x(),
-                     relativeVelocity.y(), relativeVelocity.z(), spring.x(), spring.y(), spring.z(), dt,
-                     out.force.x(), out.force.y(), out.force.z(), out.normalForce, sliding);
+  if (pm.tangentialLaw == TangentialLaw::LiggghtsSpringCap)
+    hertzMindlinForces<TangentialLaw::LiggghtsSpringCap>(
+        c, pm.friction, pm.normalForceFloor, overlap, normal.x(), normal.y(), normal.z(), relativeVelocity.x(),
+        relativeVelocity.y(), relativeVelocity.z(), spring.x(), spring.y(), spring.z(), dt, out.force.x(),
+        out.force.y(), out.force.z(), out.normalForce, sliding);
+  else
+    hertzMindlinForces(c, pm.friction, pm.normalForceFloor, overlap, normal.x(), normal.y(), normal.z(), relativeVelocity.x(),
+                       relativeVelocity.y(), relativeVelocity.z(), spring.x(), spring.y(), spring.z(), dt,
+                       out.force.x(), out.force.y(), out.force.z(), out.normalForce, sliding);
   out.sliding = sliding != 0.0;
   return out;
 }

@@ -8,7 +8,8 @@
 namespace icebond::ice {
 namespace {
 
-[[gnu::always_inline]] inline void evaluate(PairBatch& b, double dt) {
+template <TangentialLaw Law>
+[[gnu::always_inline]] inline void evaluateWith(PairBatch& b, double dt) {
   const int count = b.count;
   // pass 1: normal, overlap, contact arms, R* and m*
 #pragma omp simd
@@ -52,7 +53,7 @@ namespace {
     c.gammaN = b.gammaN[l];
     c.gammaT = b.gammaT[l];
     double fx, fy, fz, fn, sliding;
-    hertzMindlinForces(c, b.friction[l], b.normalForceFloor, b.overlap[l], nx, ny, nz, vx, vy, vz, b.sx[l], b.sy[l], b.sz[l], dt, fx, fy,
+    hertzMindlinForces<Law>(c, b.friction[l], b.normalForceFloor, b.overlap[l], nx, ny, nz, vx, vy, vz, b.sx[l], b.sy[l], b.sz[l], dt, fx, fy,
                        fz, fn, sliding);
     b.fx[l] = fx;
     b.fy[l] = fy;
@@ -62,6 +63,14 @@ namespace {
     b.tix[l] = -armI * cx; b.tiy[l] = -armI * cy; b.tiz[l] = -armI * cz;
     b.tjx[l] = -armJ * cx; b.tjy[l] = -armJ * cy; b.tjz[l] = -armJ * cz;
   }
+}
+
+// the batch's rule, chosen once per batch, outside the simd loops
+[[gnu::always_inline]] inline void evaluate(PairBatch& b, double dt) {
+  if (b.tangentialLaw == TangentialLaw::LiggghtsSpringCap)
+    evaluateWith<TangentialLaw::LiggghtsSpringCap>(b, dt);
+  else
+    evaluateWith<TangentialLaw::CapOfDampedForce>(b, dt);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "ice/hertz_mindlin.h"
+
 namespace icebond::ice {
 
 // Touching pairs are collected into a batch and evaluated together, lane by lane (structure of
@@ -30,6 +32,9 @@ struct alignas(64) PairBatch {
   double fx[kPairBatchSize], fy[kPairBatchSize], fz[kPairBatchSize];
   double tix[kPairBatchSize], tiy[kPairBatchSize], tiz[kPairBatchSize], tjx[kPairBatchSize], tjy[kPairBatchSize], tjz[kPairBatchSize];
   double normalForceFloor = 0.0;  // the system's (one restitution model per system): HertzPairMaterial
+  // the system's tangential rule (HertzPairMaterial::tangentialLaw): each build has a loop per rule
+  // and runs the batch's, so the loops stay free of branches and the default's is unchanged
+  TangentialLaw tangentialLaw = TangentialLaw::CapOfDampedForce;
   int count = 0;
 };
 static_assert(offsetof(PairBatch, dx) % 64 == 0 && sizeof(double) * kPairBatchSize % 64 == 0,

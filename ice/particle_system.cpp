@@ -145,6 +145,7 @@ std::size_t ParticleSystem::contactRows(std::uint32_t rowBegin, std::uint32_t ro
   Eigen::Vector3d* spring = m_pairSpring.data();
   PairBatch b;
   b.normalForceFloor = m_pairMaterials.empty() ? 0.0 : m_pairMaterials[0].normalForceFloor;
+  b.tangentialLaw = tangentialLawOf(m_config.restitutionModel);
   auto setMaterial = [&b](int l, const HertzPairMaterial& pm) {
     b.young[l] = pm.effectiveYoung; b.shear[l] = pm.effectiveShear; b.beta[l] = pm.beta;
     b.friction[l] = pm.friction; b.shearRoot[l] = pm.shearToNormalStiffnessRoot;

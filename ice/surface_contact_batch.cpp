@@ -6,7 +6,8 @@
 namespace icebond::ice {
 namespace {
 
-[[gnu::always_inline]] inline void evaluate(SurfaceContactBatch& b, double dt) {
+template <TangentialLaw Law>
+[[gnu::always_inline]] inline void evaluateWith(SurfaceContactBatch& b, double dt) {
   const int count = b.count;
   // one pass (hertzMindlinContact's two parts): at most 16 lanes, so the out-of-order core already
   // overlaps the lanes' chains of roots without passes over the batch in between
@@ -14,12 +15,20 @@ namespace {
   for (int l = 0; l < count; ++l) {
     const HertzCoefficients c = hertzCoefficients(b.young[l], b.shear[l], b.beta[l], b.shearRoot[l], b.radius[l], b.mass[l], b.overlap[l]);
     double fx, fy, fz, fn, sliding;
-    hertzMindlinForces(c, b.friction[l], b.normalFloor[l], b.overlap[l], b.nx[l], b.ny[l], b.nz[l], b.vx[l], b.vy[l],
+    hertzMindlinForces<Law>(c, b.friction[l], b.normalFloor[l], b.overlap[l], b.nx[l], b.ny[l], b.nz[l], b.vx[l], b.vy[l],
                        b.vz[l], b.sx[l], b.sy[l], b.sz[l], dt, fx, fy, fz, fn, sliding);
     b.fx[l] = fx;
     b.fy[l] = fy;
     b.fz[l] = fz;
   }
+}
+
+// the batch's rule, chosen once per batch, outside the simd loop
+[[gnu::always_inline]] inline void evaluate(SurfaceContactBatch& b, double dt) {
+  if (b.tangentialLaw == TangentialLaw::LiggghtsSpringCap)
+    evaluateWith<TangentialLaw::LiggghtsSpringCap>(b, dt);
+  else
+    evaluateWith<TangentialLaw::CapOfDampedForce>(b, dt);
 }
 
 }  // namespace

@@ -33,6 +33,9 @@ struct alignas(64) SurfaceContactBatch {
   double leverx[kSurfaceContactBatchSize], levery[kSurfaceContactBatchSize], leverz[kSurfaceContactBatchSize];
   // out: force on the sphere
   double fx[kSurfaceContactBatchSize], fy[kSurfaceContactBatchSize], fz[kSurfaceContactBatchSize];
+  // the tangential rule of every lane (HertzPairMaterial::tangentialLaw; one restitution model per
+  // world, so one rule per batch): each build has a loop per rule and runs this one
+  TangentialLaw tangentialLaw = TangentialLaw::CapOfDampedForce;
   int count = 0;
 
   // Lane l's inputs of the law (hertzMindlinContact's arguments with R* = radius, m* = mass).

@@ -56,7 +56,8 @@ void referenceForces(const ParticleSystem& ps, std::vector<Eigen::Vector3d>& spr
 
 // Runs the comparison on a side^3 lattice with the given thread count; periodic in x (the slowest
 // lattice index) if asked, so that pairs across the seam join the first particles to the last.
-void compareWithReference(int side, int threads, std::size_t minContacts, bool periodicX = false) {
+void compareWithReference(int side, int threads, std::size_t minContacts, bool periodicX = false,
+                          RestitutionModel model = RestitutionModel::ExactHertz) {
   icebond::testing::OneThread restore;  // restores the thread count at the end
 #ifdef ICEBOND_HAVE_OPENMP
   omp_set_num_threads(threads);
@@ -64,6 +65,7 @@ void compareWithReference(int side, int threads, std::size_t minContacts, bool p
   (void)threads;
 #endif
   ParticleSystemConfig config;
+  config.restitutionModel = model;
   if (periodicX) {
     config.periodic.periodicX = true;
     config.periodic.lower = {-0.45, -1e3};
@@ -114,6 +116,13 @@ TEST(PairKernel, MatchesSingleContactLawPairByPair) {
   compareWithReference(7, 1, 300);  // several batches of 16 and a part-full last one
 }
 
+TEST(PairKernel, LiggghtsLawMatchesSingleContactLawPairByPair) {
+  // restitution-model = liggghts: the kernel's build of LIGGGHTS' tangential rule (and the unclipped
+  // normal force) against hertzMindlinContact's, on 1 and 2 threads
+  compareWithReference(7, 1, 300, false, RestitutionModel::LiggghtsUnclipped);
+  compareWithReference(16, 2, 8000, false, RestitutionModel::LiggghtsUnclipped);
+}
+
 TEST(PairKernel, ThreadChunksMatchSingleContactLaw) {
   // over 8192 listed pairs: the rows are cut into per-thread chunks with partial-sum buffers
   compareWithReference(16, 2, 8000);
@@ -132,9 +141,12 @@ TEST(PairKernel, WideAndGenericBatchesAgreeBitwise) {
   if (!cpuHasAvx2()) GTEST_SKIP() << "this CPU has no AVX2";
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (TangentialLaw law : {TangentialLaw::CapOfDampedForce, TangentialLaw::LiggghtsSpringCap})
   for (int count : {1, 3, 4, 7, 8, 9, 15, kPairBatchSize}) {
+    SCOPED_TRACE(law == TangentialLaw::LiggghtsSpringCap ? "LIGGGHTS' tangential rule" : "default tangential rule");
     PairBatch a;
     a.count = count;
+    a.tangentialLaw = law;
     for (int l = 0; l < count; ++l) {
       a.ri[l] = 0.6 + 0.1 * u(rng); a.rj[l] = 0.6 + 0.1 * u(rng);
       // a touching pair: separation 0.1 % to 0.9 % short of ri + rj, in a random direction
@@ -145,7 +157,9 @@ TEST(PairKernel, WideAndGenericBatchesAgreeBitwise) {
       a.mi[l] = 800 + 100 * u(rng); a.mj[l] = 800 + 100 * u(rng);
       a.vix[l] = u(rng); a.viy[l] = u(rng); a.viz[l] = u(rng); a.wix[l] = u(rng); a.wiy[l] = u(rng); a.wiz[l] = u(rng);
       a.vjx[l] = u(rng); a.vjy[l] = u(rng); a.vjz[l] = u(rng); a.wjx[l] = u(rng); a.wjy[l] = u(rng); a.wjz[l] = u(rng);
-      a.sx[l] = 1e-4 * u(rng); a.sy[l] = 1e-4 * u(rng); a.sz[l] = (l % 3 == 0) ? 0.0 : 1e-4 * u(rng);
+      // (LIGGGHTS' rule slides on the spring alone: half its lanes get springs long enough to)
+      const double s = law == TangentialLaw::LiggghtsSpringCap && l % 2 == 1 ? 1e-2 : 1e-4;
+      a.sx[l] = s * u(rng); a.sy[l] = s * u(rng); a.sz[l] = (l % 3 == 0) ? 0.0 : s * u(rng);
       a.young[l] = 2.2e9; a.shear[l] = 0.85e9; a.beta[l] = -0.59; a.friction[l] = 0.3 + 0.2 * u(rng);
       a.shearRoot[l] = std::sqrt(4.0 * 0.85 / 2.2);
     }
@@ -168,7 +182,10 @@ TEST(PairKernel, WideAndGenericBatchesAgreeBitwise) {
       // a lane slides when its tangential force sits on the Coulomb cone
       const double fn = a.fx[l] * a.nx[l] + a.fy[l] * a.ny[l] + a.fz[l] * a.nz[l];
       const Eigen::Vector3d ft = Eigen::Vector3d(a.fx[l], a.fy[l], a.fz[l]) - fn * Eigen::Vector3d(a.nx[l], a.ny[l], a.nz[l]);
-      if (std::abs(ft.norm() - a.friction[l] * std::abs(fn)) < 1e-9 * std::abs(fn)) ++sliding;
+      // (LIGGGHTS' rule: a sliding lane is the one whose spring sits on the cone)
+      const double spring = std::sqrt(a.sx[l] * a.sx[l] + a.sy[l] * a.sy[l] + a.sz[l] * a.sz[l]) * a.kt[l];
+      const double onCone = law == TangentialLaw::LiggghtsSpringCap ? spring : ft.norm();
+      if (std::abs(onCone - a.friction[l] * std::abs(fn)) < 1e-9 * std::abs(fn)) ++sliding;
     }
     EXPECT_GT(loaded, count / 2);
     if (count == kPairBatchSize) {

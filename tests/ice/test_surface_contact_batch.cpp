@@ -1,11 +1,13 @@
 // The sphere-against-surface batch (ice/surface_contact_batch.h) against the single-contact law:
 // each lane must give bitwise the force and spring of hertzMindlinContact with R* = the sphere's
 // radius and m* = its mass (what IceWorld's body contacts used before the batch), in every build the
-// CPU has, at counts around each vector width, with sticking and sliding lanes, both restitution
-// floors and two materials in one batch.
+// CPU has, at counts around each vector width, with sticking and sliding lanes, and two materials in
+// one batch, for each restitution model (its normal floor and its tangential rule: one model per
+// world, so one per batch).
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <string>
 #include <random>
 
 #include "ice/cpu_features.h"
@@ -21,15 +23,20 @@ TEST(SurfaceContactBatch, EveryBuildMatchesTheSingleContactLawBitwise) {
   steel.youngsModulus = 200e9;
   steel.poissonRatio = 0.3;
   steel.friction = 0.15;
-  const HertzPairMaterial materials[2] = {
-      combineMaterials(ice, steel, RestitutionModel::ExactHertz, 0.1, 0.2),
-      combineMaterials(ice, ice, RestitutionModel::LiggghtsUnclipped, 0.3, 0.3)};
-  ASSERT_EQ(materials[1].normalForceFloor, -std::numeric_limits<double>::infinity());
   const double dt = 5e-5;
+  for (RestitutionModel model : {RestitutionModel::ExactHertz, RestitutionModel::LinearSpringClosedForm,
+                                 RestitutionModel::LiggghtsUnclipped}) {
+  SCOPED_TRACE("restitution model " + std::to_string(int(model)));
+  const HertzPairMaterial materials[2] = {combineMaterials(ice, steel, model, 0.1, 0.2),
+                                          combineMaterials(ice, ice, model, 0.3, 0.3)};
+  const bool liggghts = model == RestitutionModel::LiggghtsUnclipped;
+  ASSERT_EQ(materials[1].normalForceFloor, liggghts ? -std::numeric_limits<double>::infinity() : 0.0);
+  ASSERT_EQ(materials[1].tangentialLaw, liggghts ? TangentialLaw::LiggghtsSpringCap : TangentialLaw::CapOfDampedForce);
   int sliding = 0, sticking = 0, pulling = 0;
   for (int count : {1, 2, 3, 4, 5, 7, 8, 9, 15, kSurfaceContactBatchSize}) {
     SurfaceContactBatch batch;
     batch.count = count;
+    batch.tangentialLaw = materials[0].tangentialLaw;
     ContactOutput expected[kSurfaceContactBatchSize];
     Eigen::Vector3d expectedSpring[kSurfaceContactBatchSize];
     for (int l = 0; l < count; ++l) {
@@ -69,5 +76,8 @@ TEST(SurfaceContactBatch, EveryBuildMatchesTheSingleContactLawBitwise) {
   // the cases compared: both branches of the Coulomb cap, and the law that may pull
   EXPECT_GT(sliding, 5);
   EXPECT_GT(sticking, 5);
-  EXPECT_GT(pulling, 0);
+  if (liggghts) {
+    EXPECT_GT(pulling, 0);
+  }
+  }
 }
