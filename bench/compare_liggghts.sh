@@ -4,10 +4,11 @@
 # figures and, per core count, the medians and their ratio. Alternating runs see the same machine
 # load, so the ratio is a fairer figure than either absolute on a shared VM.
 # The contact laws: IceBond runs its default Hertz-Mindlin (beta from restitution-model = exact-hertz,
-# normal force repulsive only); LIGGGHTS runs `pair_style gran model hertz tangential history` with its
-# defaults (closed-form beta, limitForce off: the damped normal force may pull). The bed they time is at
-# rest, so the damping branch hardly enters the cost; IceBond's `restitution-model = liggghts` is the
-# LIGGGHTS law itself (docs/contact.md).
+# normal force repulsive only, the damped tangential force capped); LIGGGHTS runs `pair_style gran model
+# hertz tangential history` with its defaults (closed-form beta, limitForce off: the damped normal force
+# may pull; the spring force alone capped, no damping while sliding). The bed they time is at rest, so
+# the damping branch hardly enters the cost; IceBond's `restitution-model = liggghts` is the LIGGGHTS
+# law itself (docs/contact.md, which compares oblique impacts with LIGGGHTS).
 # usage: bench/compare_liggghts.sh [particles=30000] [steps=2000] [reps=3]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"

@@ -31,7 +31,9 @@ enum class RestitutionModel {
   LinearSpringClosedForm,
   // LIGGGHTS' defaults (pair_style gran model hertz tangential history, limitForce off): the closed-form
   // beta, and the damped normal force may turn attractive at the end of a contact (it is not clipped at
-  // zero); an input e = 0.1 then rebounds at about 0.1 (docs/contact.md). For reproducing LIGGGHTS.
+  // zero); an input e = 0.1 then rebounds at about 0.1. Its tangential rule too (TangentialLaw::
+  // LiggghtsSpringCap): the spring force alone meets the Coulomb cap, and a sliding contact is not
+  // damped (docs/contact.md). For reproducing LIGGGHTS: oblique impacts agree with it to 1e-8.
   LiggghtsUnclipped,
 };
 

@@ -43,8 +43,9 @@ ice::Material readMaterial(const Parameters& p, const std::string& prefix, const
 void declareRestitutionModel(Parameters& p) {
   p.text("restitution-model", "exact-hertz",
          "how damping follows from restitution: exact-hertz (rebounds with e), linear-spring (the seed paper's and "
-         "LIGGGHTS' closed-form beta, repulsive force only) or liggghts (that beta with LIGGGHTS' default normal force, "
-         "which may pull at the end of a contact: limitForce off)",
+         "LIGGGHTS' closed-form beta, repulsive force only) or liggghts (LIGGGHTS' defaults: that beta, a normal force "
+         "that may pull at the end of a contact (limitForce off), and its tangential rule: the spring force alone meets "
+         "the Coulomb cap, no damping while sliding)",
          {"exact-hertz", "linear-spring", "liggghts"});
 }
 
