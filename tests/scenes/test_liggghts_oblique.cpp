@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -27,6 +28,11 @@ struct LiggghtsCase {
   double restitution = 0, normalSpeed = 0, tangentialSpeed = 0, dt = 0;
   double restitutionMeasured = 0, tangentialVelocityAfter = 0, spinAfter = 0;  // LIGGGHTS'
 };
+
+// (what gtest and ctest print for a case, instead of its bytes)
+void PrintTo(const LiggghtsCase& c, std::ostream* os) {
+  *os << (c.plane ? "sphere-plane" : "sphere-sphere") << " e " << c.restitution << " vt " << c.tangentialSpeed;
+}
 
 std::vector<LiggghtsCase> readCases() {
   std::ifstream in(ICEBOND_TEST_DATA_DIR "/liggghts/oblique_impacts.csv");
