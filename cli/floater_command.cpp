@@ -15,14 +15,24 @@ namespace {
 int floaterCommand(const std::vector<std::string>& args) {
   auto usage = [] {
     std::cerr << "usage: icebond floater check FILE|arctic-spar\n"
+                 "       icebond floater hydro FILE|arctic-spar --out DIR\n"
                  "       icebond floater write-arctic-spar DIR\n";
     return 2;
   };
   if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
     std::cout << "usage: icebond floater check FILE|arctic-spar\n"
+                 "       icebond floater hydro FILE|arctic-spar --out DIR\n"
                  "       icebond floater write-arctic-spar DIR\n"
                  "check: reads the definition, runs its consistency checks and prints its model, static restoring\n"
-                 "and linear natural periods; exit 1 when it is statically unstable in heave, roll or pitch\n";
+                 "and linear natural periods; exit 1 when it is statically unstable in heave, roll or pitch\n"
+                 "hydro: the model's added mass A(omega) and radiation damping B(omega) in every DOF pair it has,\n"
+                 "written as DIR/hydrodynamics.1 (WAMIT .1, ULEN 1 m) and DIR/hydrodynamics.csv (SI)\n";
+    return 0;
+  }
+  if (args.size() == 4 && args[0] == "hydro") {
+    if (args[2] != "--out") return usage();
+    const FloaterModel m = prepareFloater(readFloaterFile(resolveFloaterFile(args[1])));
+    std::cout << writeFloaterHydrodynamics(m, args[3]);
     return 0;
   }
   if (args.size() != 2) return usage();
@@ -48,7 +58,7 @@ int floaterCommand(const std::vector<std::string>& args) {
 }
 
 const SceneRegistrar kFloater(CommandDefinition{
-    "floater", "check a floater definition file (checks, natural periods), or write the Arctic Spar's",
+    "floater", "check a floater definition file (checks, natural periods), write its A(w) and B(w), or write the Arctic Spar's",
     floaterCommand});
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "floater/floater.h"
 
+#include <iomanip>
+
 #include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
@@ -584,6 +586,97 @@ FloaterModel prepareFloater(const FloaterDefinition& d) {
   m.naturalPeriods = coupledPeriods(d.mass.rigidBodyMatrix(), k, m.wamit ? &*m.wamit : nullptr, m.addedMassInfinite);
   m.singleDofPeriods = singleDofPeriods(d.mass.rigidBodyMatrix(), k, m.wamit ? &*m.wamit : nullptr, m.addedMassInfinite);
   return m;
+}
+
+std::string writeFloaterHydrodynamics(const FloaterModel& m, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  const hydro::WamitRadiation* w = m.wamit ? &*m.wamit : nullptr;
+  const double rho = m.definition.water.density;
+  // the pairs that carry anything: A(inf), A(0), or any A(w), B(w) above round-off of the largest entry
+  std::vector<std::pair<int, int>> pairs;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      double largest = std::abs(m.addedMassInfinite(i, j)), scale = std::abs(m.addedMassInfinite(i, i));
+      if (w) {
+        largest = std::max(largest, std::abs(w->addedMassZero(i, j)));
+        for (std::size_t f = 0; f < w->frequencies.size(); ++f) {
+          largest = std::max({largest, std::abs(w->addedMass[f](i, j)), std::abs(w->damping[f](i, j))});
+          scale = std::max({scale, std::abs(w->addedMass[f](i, i)), std::abs(w->damping[f](i, i))});
+        }
+      }
+      if (largest > 1e-12 * std::max(scale, 1.0) && largest > 0) pairs.emplace_back(i, j);
+    }
+  auto unitScale = [&](int i, int j) { return rho * std::pow(1.0, 3 + (i >= 3) + (j >= 3)); };  // L = 1 m
+  {
+    std::ofstream out(dir / "hydrodynamics.1");
+    if (!out) throw std::runtime_error("cannot write '" + (dir / "hydrodynamics.1").string() + "'");
+    out << std::scientific << std::setprecision(9);
+    auto row = [&](double per, int i, int j, double a, const double* b) {
+      out << std::setw(17) << per << ' ' << std::setw(5) << i + 1 << ' ' << std::setw(5) << j + 1 << ' ' << std::setw(17)
+          << a / unitScale(i, j);
+      if (b) out << ' ' << std::setw(17) << *b;
+      out << '\n';
+    };
+    if (w && w->hasZero)
+      for (const auto& [i, j] : pairs) row(-1.0, i, j, w->addedMassZero(i, j), nullptr);
+    for (const auto& [i, j] : pairs) row(0.0, i, j, m.addedMassInfinite(i, j), nullptr);
+    if (w)
+      for (std::size_t f = w->frequencies.size(); f-- > 0;) {
+        const double omega = w->frequencies[f];
+        for (const auto& [i, j] : pairs) {
+          const double b = w->damping[f](i, j) / (unitScale(i, j) * omega);
+          row(2 * M_PI / omega, i, j, w->addedMass[f](i, j), &b);
+        }
+      }
+    if (!out) throw std::runtime_error("error writing '" + (dir / "hydrodynamics.1").string() + "'");
+  }
+  {
+    std::ofstream out(dir / "hydrodynamics.csv");
+    if (!out) throw std::runtime_error("cannot write '" + (dir / "hydrodynamics.csv").string() + "'");
+    auto unit = [](int i, int j, bool damping) {
+      const int k = (i >= 3) + (j >= 3);
+      return std::string(k == 0 ? "kg" : k == 1 ? "kgm" : "kgm2") + (damping ? "_s" : "");
+    };
+    out << "omega_rad_s,period_s";
+    for (const auto& [i, j] : pairs) out << ",A" << i + 1 << j + 1 << "_" << unit(i, j, false);
+    for (const auto& [i, j] : pairs) out << ",B" << i + 1 << j + 1 << "_" << unit(i, j, true);
+    out << "\n" << std::setprecision(10);
+    auto line = [&](double omega, double per, const hydro::Matrix6d& a, const hydro::Matrix6d* b) {
+      out << omega << ',' << per;
+      for (const auto& [i, j] : pairs) out << ',' << a(i, j);
+      for (const auto& [i, j] : pairs) out << ',' << (b ? (*b)(i, j) : 0.0);
+      out << '\n';
+    };
+    if (w && w->hasZero) line(0.0, INFINITY, w->addedMassZero, nullptr);
+    if (w)
+      for (std::size_t f = 0; f < w->frequencies.size(); ++f)
+        line(w->frequencies[f], 2 * M_PI / w->frequencies[f], w->addedMass[f], &w->damping[f]);
+    line(INFINITY, 0.0, m.addedMassInfinite, nullptr);
+  }
+  // the summary: every DOF's A_ii(inf), then A_ii and B_ii at up to 6 frequencies spread over the range
+  const char* names[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  std::ostringstream s;
+  s.precision(5);
+  s << "hydrodynamic coefficients (" << pairs.size() << " nonzero DOF pairs"
+    << (w ? ", " + std::to_string(w->frequencies.size()) + " frequencies" : std::string(", strip theory: A_inf only, no radiation damping"))
+    << "):\n  A_ii(inf):";
+  for (int i = 0; i < 6; ++i) s << " A" << i + 1 << i + 1 << " " << m.addedMassInfinite(i, i);
+  s << "  [kg, kg m^2]\n";
+  if (w && !w->frequencies.empty()) {
+    const std::size_t n = w->frequencies.size(), shown = std::min<std::size_t>(6, n);
+    s << "  omega [rad/s]";
+    for (int i = 0; i < 6; ++i) s << "  A" << i + 1 << i + 1 << " B" << i + 1 << i + 1;
+    s << "\n";
+    for (std::size_t k = 0; k < shown; ++k) {
+      const std::size_t f = shown > 1 ? k * (n - 1) / (shown - 1) : 0;
+      s << "  " << w->frequencies[f];
+      for (int i = 0; i < 6; ++i) s << "  " << w->addedMass[f](i, i) << " " << w->damping[f](i, i);
+      s << "\n";
+    }
+  }
+  s << "  (" << names[0] << " .. " << names[5] << "; all pairs and frequencies in " << (dir / "hydrodynamics.1").string()
+    << " and hydrodynamics.csv)\n";
+  return s.str();
 }
 
 std::array<double, 6> FloaterModel::staticRestoring() const {

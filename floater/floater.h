@@ -136,6 +136,12 @@ struct FloaterModel {
 // Reads the WAMIT and MoorDyn files (or computes the BEM coefficients), runs the checks (ParameterError when
 // one fails and is an error).
 FloaterModel prepareFloater(const FloaterDefinition& definition);
+// The model's hydrodynamic coefficients in every DOF pair that is nonzero anywhere: DIR/hydrodynamics.1
+// (WAMIT .1: PER = -1 A(0), PER = 0 A(inf), then each frequency, Abar = A / (rho L^k), Bbar = B / (rho
+// omega L^k), L = 1 m) and DIR/hydrodynamics.csv (omega_rad_s, period_s, then A_ij and B_ij in SI). Strip
+// theory has A(inf) only (no frequency dependence, no radiation damping). Returns the files' text summary:
+// the diagonal A_ii(inf) of every DOF and A_ii, B_ii at a few frequencies.
+std::string writeFloaterHydrodynamics(const FloaterModel& model, const std::filesystem::path& dir);
 // The radiation BEM's options of a definition: its water, depth, panel sizes and the lid (hydrodynamics.model = bem).
 hydro::AxisymmetricRadiationOptions bemOptions(const FloaterDefinition& definition);
 // The highest frequency whose deep-water wavelength 2 pi g / omega^2 spans `panels` waterline panels [rad/s]: with

@@ -17,6 +17,7 @@
 
 #include "hydro/radiation_memory.h"
 #include "hydro/triangle_mesh.h"
+#include "hydro/wamit_reader.h"
 #include "common/validation.h"
 #include "mooring/moordyn_reader.h"
 #include "floater/arctic_spar.h"
@@ -488,6 +489,42 @@ TEST(Floater, SingleDofFreeDecayPredictsTheDofsOwnPeriod) {
   EXPECT_NEAR(measured, predicted, 0.005 * predicted);
   EXPECT_NEAR(std::stod(kv.at("duration_s")), 8 * predicted, 1e-6 * predicted) << "8 of its own periods";
   EXPECT_EQ(kv.count("paper_period_s"), 0u);
+}
+
+// `floater hydro FILE --out DIR` (issue 28 item 14) writes A(w) and B(w) in every DOF pair the model has,
+// not only A33(inf): OC3-Hywind's WAMIT coefficients, read back from DIR/hydrodynamics.1 as any WAMIT file,
+// are the model's in every pair and frequency to the file's 10 significant digits; the printed summary
+// names every DOF's A_ii, A55 among them.
+TEST(Floater, HydroCommandWritesEveryPairAndFrequency) {
+  const fs::path file = shippedFloaterDirectory() / "oc3_hywind" / "oc3_hywind.ini";
+  const FloaterModel m = prepareFloater(readFloaterFile(file));
+  ASSERT_TRUE(m.wamit);
+  const fs::path d = scratch("hydro");
+  const auto r = icebond::testing::runCli("floater hydro " + file.string() + " --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("A55 "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("B55"), std::string::npos) << r.output;
+  hydro::WamitScaling sc;
+  sc.density = m.definition.water.density;
+  sc.gravity = m.definition.water.gravity;
+  const hydro::WamitRadiation back = hydro::readWamitRadiation(d / "hydrodynamics.1", sc);
+  ASSERT_EQ(back.frequencies.size(), m.wamit->frequencies.size());
+  int pairs = 0;
+  for (std::size_t f = 0; f < back.frequencies.size(); ++f) {
+    EXPECT_NEAR(back.frequencies[f], m.wamit->frequencies[f], 1e-9 * m.wamit->frequencies[f]);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        const double aScale = std::abs(m.wamit->addedMass[f](i, i)) + std::abs(m.wamit->addedMass[f](j, j));
+        const double bScale = std::abs(m.wamit->damping[f](i, i)) + std::abs(m.wamit->damping[f](j, j));
+        EXPECT_NEAR(back.addedMass[f](i, j), m.wamit->addedMass[f](i, j), 1e-9 * aScale + 1e-12) << i << j << " at " << f;
+        EXPECT_NEAR(back.damping[f](i, j), m.wamit->damping[f](i, j), 1e-9 * bScale + 1e-12) << i << j << " at " << f;
+        pairs += f == 0 && m.wamit->addedMass[f](i, j) != 0.0;
+      }
+  }
+  EXPECT_GE(pairs, 9) << "the coupled surge-pitch and sway-roll pairs as well as the diagonal";
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(back.addedMassInfinite(i, i), m.addedMassInfinite(i, i), 1e-9 * std::abs(m.addedMassInfinite(i, i)) + 1e-12);
+  EXPECT_TRUE(fs::exists(d / "hydrodynamics.csv"));
 }
 
 TEST(Floater, CliRefusesDesignKeysWithAFloaterFile) {
