@@ -105,6 +105,7 @@ int runCommand(const std::vector<std::string>& args) {
     }
   }
   icebond::scenes::setThreadCount(threads);
+  icebond::scenes::requireThreadsCanStart(threads);
   icebond::scenes::RunContext ctx{params, out, vtkEvery, threads, vm.count("quiet") > 0, &std::cout, 0.0, ""};
   ctx.checkpointEvery = checkpointEvery;
   ctx.overwrite = vm.count("overwrite") > 0;
@@ -161,6 +162,7 @@ int benchCommand(const std::vector<std::string>& args) {
   if (b.steps <= 0) throw icebond::ParameterError("parameter 'steps' = " + std::to_string(b.steps) + " must be > 0");
   if (b.threads < 0) throw icebond::ParameterError("parameter 'threads' = " + std::to_string(b.threads) + " must be >= 0");
   icebond::scenes::setThreadCount(b.threads);
+  icebond::scenes::requireThreadsCanStart(b.threads);
   b.log = &std::cout;
   return bench->run(b);
 }

@@ -162,6 +162,7 @@ int runPython(const std::string& sceneName, const std::string& out,
   for (const auto& [key, value] : values) params.set(key, value);
   return runGuarded(std::move(progress), [&](std::ostream* log) {
     setThreadCount(threads);
+    requireThreadsCanStart(threads);
     RunContext ctx{params, out, vtkEvery, threads, quiet, log, 0.0, ""};
     ctx.checkpointEvery = checkpointEvery;
     ctx.overwrite = overwrite;

@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <csignal>
+#include <system_error>
+#include <thread>
+#include <vector>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -172,6 +175,30 @@ void setThreadCount(int threads) {
     std::cerr << "icebond: warning: --threads " << threads << " is more than this machine's " << hardware
               << " hardware threads; the run will be slower than with --threads " << hardware << "\n";
   if (threads > 0) omp_set_num_threads(threads);
+#else
+  (void)threads;
+#endif
+}
+
+void requireThreadsCanStart(int threads) {
+#ifdef ICEBOND_HAVE_OPENMP
+  // tried before any output: the OpenMP runtime itself aborts the process when it cannot create its
+  // team (a process limit, ulimit -u), with its own message and mid-run
+  const int team = threads > 0 ? threads : omp_get_max_threads();
+  std::vector<std::thread> trial;
+  trial.reserve(std::size_t(std::max(team - 1, 0)));
+  std::string failure;
+  try {
+    for (int k = 1; k < team; ++k) trial.emplace_back([] {});
+  } catch (const std::system_error& e) {
+    failure = e.what();
+  }
+  const std::size_t made = trial.size();
+  for (auto& t : trial) t.join();
+  if (!failure.empty())
+    throw ParameterError("parameter 'threads' = " + std::to_string(team) + ": the system refused to create thread " +
+                         std::to_string(made + 2) + " of " + std::to_string(team) + " (" + failure +
+                         "); give fewer threads or raise the process limit (ulimit -u)");
 #else
   (void)threads;
 #endif

@@ -80,6 +80,9 @@ void checkDiskEstimate(const std::filesystem::path& dir, double bytes, const std
 
 // OpenMP threads: set (threads > 0; 0 keeps the default) and the count in force (1 without OpenMP).
 void setThreadCount(int threads);
+// Creates the team's threads once (threads > 0, else the default count) and throws a ParameterError naming
+// 'threads' when the system refuses one, before anything is written (OpenMP would abort mid-run).
+void requireThreadsCanStart(int threads);
 int threadCount();
 
 // Warns on ctx.log when dt exceeds the particle time-step advice, and refuses it (ParameterError naming

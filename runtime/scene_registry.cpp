@@ -221,6 +221,7 @@ int resumeRun(const std::filesystem::path& dir, const ResumeOptions& options) {
   params.validateAll();
   const int threads = options.threads > 0 ? options.threads : header.threads;
   setThreadCount(threads);
+  requireThreadsCanStart(threads);
   RunContext ctx{params, dir, 0, threads, options.quiet, options.log, 0.0, scene->name, options.stability};
   ctx.onResumeAccepted = rewriteSceneIni;
   auto stepped = scene->makeStepped();

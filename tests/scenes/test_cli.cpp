@@ -5,6 +5,8 @@
 #include "tests/test_support.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <unistd.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -322,4 +324,21 @@ TEST(Cli, BadInputLeavesNoOutputFolder) {
   EXPECT_EQ(icebond::testing::fileText(run / "timeseries.csv"), before);
   EXPECT_TRUE(fs::exists(run / "summary.ini"));
   fs::remove_all(bad);
+}
+
+// A thread the system refuses (issue 28 item 7): under a process limit of 2 (as an unprivileged user:
+// root is exempt), --threads 8 stops before any output with a message naming 'threads' and the limit,
+// exit 2, where the OpenMP runtime would abort the process mid-run.
+TEST(Cli, ThreadsTheSystemRefusesAreNamedBeforeAnyOutput) {
+  if (::geteuid() != 0 || std::system("command -v setpriv >/dev/null 2>&1 && command -v prlimit >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "needs root, setpriv and prlimit to run as an unprivileged user under a process limit";
+  const fs::path out = tempDir("thread_limit");
+  fs::create_directories(out.parent_path());
+  const CliResult r = icebond::testing::runCliShell(
+      "prlimit --nproc=2:2 setpriv --reuid=65534 --regid=65534 --clear-groups " + std::string(ICEBOND_CLI_PATH) +
+      " run impact --threads 8 -q --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("parameter 'threads' = 8: the system refused to create thread"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ulimit -u"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "nothing written";
 }
