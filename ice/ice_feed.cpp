@@ -13,6 +13,7 @@ namespace icebond::ice {
 void IceFeedConfig::validate() const {
   requireRange("ice-speed", speed, 0.0, true, 100.0, true);
   requireRange("driven-rows", drivenColumns, 1, true, 1000, true);
+  requireRange("ice-ramp-time", rampTime, 0.0, true, 1e4, true);
   requireRange("touch tolerance", touchTolerance, 0.0, true, 0.1, true);
   if (!(removeBeyondX == removeBeyondX) || !(removeBeyondAbsY > 0))
     throw ParameterError("ice feed: removal limits must be numbers (x) and positive (|y|)");
@@ -43,6 +44,18 @@ void IceFeed::attachSheet(ParticleSystem& system, const IceSheetInfo& sheet) {
   }
   m_boundaryX = 1e300;
   for (std::uint32_t p : m_driven.front()) m_boundaryX = std::min(m_boundaryX, st.position[p].x());
+}
+
+double IceFeed::speedAt(double time) const {
+  if (!(m_config.rampTime > 0.0) || time >= m_config.rampTime) return m_config.speed;
+  const double s = std::max(0.0, time / m_config.rampTime);
+  return m_config.speed * s * s * (3.0 - 2.0 * s);
+}
+
+void IceFeed::drive(ParticleSystem& system, double speed) {
+  auto& v = system.store().velocity;
+  for (const auto& column : m_driven)
+    for (std::uint32_t p : column) v[p].x() = speed;
 }
 
 void IceFeed::commit(ParticleSystem& system, double) {

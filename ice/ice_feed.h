@@ -24,6 +24,7 @@ class BondSystem;
 
 struct IceFeedConfig {
   double speed = 0.5;               // drift speed along +x of the driven columns [m/s]
+  double rampTime = 0.0;            // the drift speed rises smoothly from 0 to `speed` over this time [s]
   int drivenColumns = 2;            // newest columns moved at the drift speed [-]
   bool pushAlongXOnly = false;      // driven columns: only their x velocity held (else all of their motion)
   bool insert = true;               // false: no new ice (the sheet runs out), removal only
@@ -53,6 +54,12 @@ class IceFeed final : public ParticleInteraction {
   // The whole sheet was moved by dx along x after attachSheet() (scene set-up): the boundary moves too.
   void shiftBoundary(double dx) { m_boundaryX += dx; }
   const IceFeedConfig& config() const { return m_config; }
+  // The drift speed at `time`: speed x S(time / rampTime), S(s) = s^2 (3 - 2 s) on [0, 1] (velocity and
+  // acceleration continuous, no acceleration at either end); `speed` from the start when rampTime = 0.
+  double speedAt(double time) const;
+  // Sets the driven columns' velocity along x (the ramp: the scene calls it before each of its steps;
+  // a fed column copies the edge's velocity).
+  void drive(ParticleSystem& system, double speed);
   double boundaryX() const { return m_boundaryX; }                // [m]
   std::uint64_t fedParticles() const { return m_fedParticles; }
   std::uint64_t fedColumns() const { return m_fedColumns; }

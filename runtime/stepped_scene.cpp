@@ -14,8 +14,6 @@ namespace icebond::scenes {
 
 namespace {
 
-
-
 struct DriverState {
   long step = 0;                 // internal steps done
   double nextCheckpoint = 0.0;   // [s]
@@ -57,33 +55,39 @@ void writeRunCheckpoint(SteppedScene& scene, const RunContext& ctx, const std::s
   writeCheckpoint(checkpointPath(ctx.outDir), h, w.bytes());
 }
 
-int advance(SteppedScene& scene, const RunContext& ctx, DriverState d, const std::string& sceneName) {
+// The steps after `fromStep` to the scene's end: each sample (every output interval, and the last step)
+// gets the health check, the record, the progress line, then `afterSample(step)`. A pending
+// SIGINT/SIGTERM stops it after the step in progress. Returns the last step done.
+template <class AfterSample>
+long stepLoop(SteppedScene& scene, Progress& progress, long fromStep, AfterSample&& afterSample) {
   const double dt = scene.timeStep();
   const long totalSteps = std::lround(scene.duration() / dt);
   const long stepsPerSample = std::max(1L, std::lround(scene.outputInterval() / dt));
-  Progress progress(ctx.log, sceneName, scene.duration(), ctx.quiet, scene.time());
-  int exitCode = 0;
-  for (long s = d.step + 1; s <= totalSteps && !scene.finished(); ++s) {
-    if (pendingSignal() != 0) {  // (arrived while the scene was built)
-      exitCode = 128 + int(pendingSignal());
-      break;
-    }
+  long s = fromStep;
+  while (s < totalSteps && !scene.finished() && pendingSignal() == 0) {
     scene.step();
-    d.step = s;
+    ++s;
     if (s % stepsPerSample == 0 || s == totalSteps) {
       scene.checkHealth();
       scene.record(s % stepsPerSample == 0 ? stepsPerSample : s % stepsPerSample);
       progress.update(scene.time(), scene.progressText());
-      if (ctx.checkpointEvery > 0 && scene.time() >= d.nextCheckpoint - 1e-9 * dt) {
-        while (d.nextCheckpoint <= scene.time() + 1e-9 * dt) d.nextCheckpoint += ctx.checkpointEvery;
-        writeRunCheckpoint(scene, ctx, sceneName, d);
-      }
-    }
-    if (pendingSignal() != 0) {
-      exitCode = 128 + int(pendingSignal());
-      break;
+      afterSample(s);
     }
   }
+  return s;
+}
+
+int advance(SteppedScene& scene, const RunContext& ctx, DriverState d, const std::string& sceneName) {
+  const double dt = scene.timeStep();
+  Progress progress(ctx.log, sceneName, scene.duration(), ctx.quiet, scene.time());
+  d.step = stepLoop(scene, progress, d.step, [&](long step) {
+    d.step = step;
+    if (ctx.checkpointEvery > 0 && scene.time() >= d.nextCheckpoint - 1e-9 * dt) {
+      while (d.nextCheckpoint <= scene.time() + 1e-9 * dt) d.nextCheckpoint += ctx.checkpointEvery;
+      writeRunCheckpoint(scene, ctx, sceneName, d);
+    }
+  });
+  const int exitCode = pendingSignal() != 0 ? 128 + int(pendingSignal()) : 0;
   if (exitCode != 0) {
     writeRunCheckpoint(scene, ctx, sceneName, d);  // flushes the outputs
     scene.writeSummary(ctx, false);
@@ -114,19 +118,9 @@ int loop(SteppedScene& scene, const RunContext& ctx, const DriverState& d) {
 }  // namespace
 
 void stepThrough(SteppedScene& scene, std::ostream* log, bool quiet, const std::string& label) {
-  const double dt = scene.timeStep();
-  const long totalSteps = std::lround(scene.duration() / dt);
-  const long stepsPerSample = std::max(1L, std::lround(scene.outputInterval() / dt));
   Progress progress(log, label, scene.duration(), quiet, scene.time());
   scene.record(0);
-  for (long s = 1; s <= totalSteps && pendingSignal() == 0 && !scene.finished(); ++s) {
-    scene.step();
-    if (s % stepsPerSample == 0 || s == totalSteps) {
-      scene.checkHealth();
-      scene.record(s % stepsPerSample == 0 ? stepsPerSample : s % stepsPerSample);
-      progress.update(scene.time(), scene.progressText());
-    }
-  }
+  stepLoop(scene, progress, 0, [](long) {});
   progress.finish(scene.time());
 }
 

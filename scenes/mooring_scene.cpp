@@ -203,16 +203,9 @@ class SurgeDecayScene final : public SteppedScene {
   double duration() const override { return m_duration; }
   double outputInterval() const override { return m_dt; }
   double time() const override { return m_t; }
-  // The row of time t holds the force of the step that starts there (the force this integrator applies).
   void step() override {
     const hydro::HullState s0 = stateOf(m_t, m_x, m_v);
     const double fx = m_system->wrench(s0)(0) - m_restForce;
-    if (m_t >= m_nextSample - 1e-9) {
-      m_row = {m_t, m_x, m_v, fx};
-      for (double value : m_system->values()) m_row.push_back(value);
-      m_csv->row(m_row);
-      m_nextSample += m_interval;
-    }
     m_v += m_dt * fx / m_mass;  // symplectic Euler on the rigid surge mass
     m_x += m_dt * m_v;
     m_t += m_dt;
@@ -220,7 +213,16 @@ class SurgeDecayScene final : public SteppedScene {
     if (m_previousX < 0 && m_x >= 0) m_upCrossings.push_back(m_t - m_dt * m_x / (m_x - m_previousX));
     m_previousX = m_x;
   }
-  void record(long) override {}  // step() writes the rows
+  // The loop calls it every step (outputInterval() is dt); a row every output-interval. The row of time t
+  // holds the force of the step that starts there, the force this integrator applies (the lines' forces
+  // at the state advance() ended on, which the next step reuses).
+  void record(long) override {
+    if (m_t < m_nextSample - 1e-9) return;
+    m_row = {m_t, m_x, m_v, m_system->wrench(stateOf(m_t, m_x, m_v))(0) - m_restForce};
+    for (double value : m_system->values()) m_row.push_back(value);
+    m_csv->row(m_row);
+    m_nextSample += m_interval;
+  }
   void checkHealth() const override {
     if (!std::isfinite(m_x) || !std::isfinite(m_v))
       throw std::runtime_error("mooring-surge-decay: the surge went non-finite at t = " + std::to_string(m_t) +

@@ -257,6 +257,8 @@ void declareSparIce(Parameters& p) {
   p.real("ice-thickness", 2.0, "m", "level-ice thickness h (particle diameter from Eq. 8)", 0.05, 100.0);
   p.integer("ice-layers", 3, "close-packed layers through the thickness", 1, 10);
   p.real("ice-speed", 0.5, "m/s", "drift speed along +x (the paper: 0.1, 0.3, 0.5)", 0.0, 100.0, false, true);
+  p.real("ice-ramp-time", 0.0, "s", "the drift speed (the driven columns and the water current) rises smoothly from 0 "
+         "to ice-speed over this time, from a sheet at rest (0: the sheet starts at ice-speed)", 0.0, 1e4);
   p.text("feed", "yes", "continuous ice feed at the upstream boundary (no: the initial sheet only)", {"yes", "no"});
   p.real("domain-width", 0.0, "m", "domain width along y (0: waterline diameter + 2 l, l the characteristic length)",
          0.0, 1e5);
@@ -333,6 +335,14 @@ class SparIceScene final : public SteppedScene {
   double outputInterval() const override { return m_outputInterval; }
   double time() const override { return m_world->time(); }
   void step() override {
+    // the ramp: the driven columns and the current at the step's mid-time speed (a function of time
+    // alone, so a resumed run drives as the uninterrupted one does)
+    if (m_feed->config().rampTime > 0.0 && time() < m_feed->config().rampTime + timeStep()) {
+      const double u = m_feed->speedAt(time() + 0.5 * timeStep());
+      auto& ps = m_world->particles();
+      m_feed->drive(ps, u);
+      ps.mutableConfig().water.current.x() = u;
+    }
     m_world->step();
     m_iceSum += m_hull->iceWrench();
   }
@@ -562,12 +572,14 @@ void SparIceScene::build(const RunContext& ctx) {
   spec.bond.dampingRatio = p.getReal("bond-damping");
   m_sheet = ice::buildIceSheet(ps, *m_bonds, spec);
   ps.addInteraction(m_bonds);
-  // drift: every particle starts at the ice speed; the upstream columns are driven by the feed
-  auto& st = ps.store();
-  for (std::size_t i = m_sheet.firstParticle; i < m_sheet.firstParticle + m_sheet.particleCount; ++i)
-    st.velocity[i] = {speed, 0, 0};
+  // drift: every particle starts at the ice speed (at rest with a ramp); the upstream columns are driven
+  // by the feed
   ice::IceFeedConfig fc;
   fc.speed = speed;
+  fc.rampTime = p.getReal("ice-ramp-time");
+  auto& st = ps.store();
+  for (std::size_t i = m_sheet.firstParticle; i < m_sheet.firstParticle + m_sheet.particleCount; ++i)
+    st.velocity[i] = {fc.rampTime > 0.0 ? 0.0 : speed, 0, 0};
   fc.drivenColumns = int(p.getInteger("driven-rows"));
   fc.pushAlongXOnly = p.getText("feed-push") == "x";
   fc.insert = p.getText("feed") == "yes";

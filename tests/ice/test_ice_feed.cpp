@@ -171,3 +171,37 @@ TEST(IceFeed, FedColumnsAndThePeriodicSeamAreBondedLikeTheInterior) {
   for (std::size_t b = 0; b < f.bonds->bonds().size(); ++b)
     EXPECT_NEAR(f.bonds->bonds().restLength[b], f.sheet.diameter, 1e-9 * f.sheet.diameter);
 }
+
+// The drift-speed ramp: speed x s^2 (3 - 2 s), s = t / T. Driven at the mid-step speed, the feed
+// boundary's columns advance by the ramp's integral, v T / 2 (the midpoint rule's error is O(dt^2),
+// here below 1e-9 m). (A ramp to 10 m/s in 0.02 s is no gentle start: the sheet's bonds may break.)
+TEST(IceFeed, TheSpeedRampMovesTheDrivenColumnsByItsIntegral) {
+  icebond::testing::OneThread one;
+  FedSheet f(1e6);
+  IceFeedConfig c = f.feed->config();
+  EXPECT_EQ(f.feed->speedAt(0.3), kSpeed) << "no ramp by default";
+  const double ramp = 0.02;  // [s] 1,000 steps
+  c.rampTime = ramp;
+  IceFeed probe(c, f.bonds);
+  EXPECT_EQ(probe.speedAt(0.0), 0.0);
+  EXPECT_NEAR(probe.speedAt(0.5 * ramp), 0.5 * kSpeed, 1e-12 * kSpeed);
+  EXPECT_NEAR(probe.speedAt(0.25 * ramp), kSpeed * 0.0625 * 2.5, 1e-12 * kSpeed);
+  EXPECT_EQ(probe.speedAt(ramp), kSpeed);
+  EXPECT_EQ(probe.speedAt(2.0 * ramp), kSpeed);
+  // the same sheet, at rest, driven through the ramp (the water's current follows it, as spar-ice does)
+  auto& st = f.system->store();
+  for (auto& v : st.velocity) v.setZero();
+  std::size_t edge = 0;  // the upstream-most particle: in a driven column
+  for (std::size_t i = 0; i < st.size(); ++i)
+    if (st.position[i].x() < st.position[edge].x()) edge = i;
+  ASSERT_TRUE(st.flags[edge] & kParticlePrescribed);
+  const double x0 = st.position[edge].x();
+  const long steps = std::lround(ramp / kDt);
+  for (long s = 0; s < steps; ++s) {
+    const double u = probe.speedAt(f.time + 0.5 * kDt);
+    f.feed->drive(*f.system, u);
+    f.system->mutableConfig().water.current.x() = u;
+    f.step();
+  }
+  EXPECT_NEAR(st.position[edge].x() - x0, 0.5 * kSpeed * ramp, 1e-9);
+}

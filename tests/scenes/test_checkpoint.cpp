@@ -313,3 +313,20 @@ TEST(Checkpoint, AFinishedImpactResumesToTheSameOutputs) {
   EXPECT_EQ(fileText(d / "summary.ini"), summary);
   fs::remove_all(d);
 }
+
+// The drift-speed ramp (ice-ramp-time) is a function of time alone: a run checkpointed half-way through
+// its ramp resumes to the uninterrupted run's bytes.
+TEST(Checkpoint, ResumedHalfWayThroughTheSpeedRampIsBitwise) {
+  const fs::path whole = freshDir("ramp_whole"), split = freshDir("ramp_split");
+  const std::string ramp = kCase + " ice-ramp-time=0.2";
+  auto r = runCli("run spar-ice --out " + whole.string() + ramp + " --set duration=0.3");
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = runCli("run spar-ice --out " + split.string() + ramp + " --set duration=0.1 --checkpoint-every 0.1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = runCli("resume " + split.string() + " --duration 0.3 -q");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(fileText(whole / "timeseries.csv"), fileText(split / "timeseries.csv"));
+  EXPECT_EQ(fileText(whole / "broken_bonds.csv"), fileText(split / "broken_bonds.csv"));
+  fs::remove_all(whole);
+  fs::remove_all(split);
+}
