@@ -105,15 +105,17 @@ const char* const kRunOutputs[] = {"scene.ini",           "summary.ini",       "
 // A folder that holds a run is not reused silently: its files would be mixed with the new run's (a
 // broken-bond log of another scene beside the new one), or a checkpointed run lost.
 // (removeOld = false: only the refusal, nothing removed)
-void claimOutputFolder(const std::filesystem::path& dir, bool overwrite, std::ostream* log, bool removeOld = true) {
+void claimOutputFolder(const std::filesystem::path& dir, bool overwrite, std::ostream* log,
+                       const std::string& resumeCommand, bool removeOld = true) {
   if (!std::filesystem::is_directory(dir)) return;
   std::string found;
   for (const char* marker : kRunMarkers)
     if (std::filesystem::exists(dir / marker)) found += (found.empty() ? "" : ", ") + std::string(marker);
   if (found.empty()) return;
   if (!overwrite)
-    throw ParameterError("--out " + dir.string() + " holds a run (" + found + "): continue it with `icebond resume " +
-                         dir.string() + "`, give another --out, or give --overwrite to replace it");
+    throw ParameterError("--out " + dir.string() + " holds a run (" + found + "): continue it with `" +
+                         resumeCommand + " " + dir.string() +
+                         "`, give another --out, or give --overwrite to replace it");
   if (!removeOld) return;
   int removed = 0;
   for (const char* name : kRunOutputs) removed += std::filesystem::remove(dir / name) ? 1 : 0;
@@ -123,7 +125,7 @@ void claimOutputFolder(const std::filesystem::path& dir, bool overwrite, std::os
 
 void prepareRunFolder(const SceneDefinition& scene, const Parameters& params, const RunContext& context) {
   params.validateAll();
-  claimOutputFolder(context.outDir, context.overwrite, context.log);
+  claimOutputFolder(context.outDir, context.overwrite, context.log, context.resumeCommand);
   std::filesystem::create_directories(context.outDir);
   removeStaleOutputs(context.outDir, context.log);
   params.writeIni(context.outDir / "scene.ini", "IceBond " ICEBOND_VERSION " scene '" + scene.name + "'");
@@ -145,7 +147,8 @@ int runScene(const SceneDefinition& scene, Parameters& params, const RunContext&
     // every input is checked, the scene built, before the output folder is created or changed: a floater,
     // MoorDyn or domain error leaves no scene.ini and no empty CSVs (and --overwrite removes nothing)
     params.validateAll();
-    claimOutputFolder(context.outDir, context.overwrite, context.log, /*removeOld=*/false);
+    claimOutputFolder(context.outDir, context.overwrite, context.log, context.resumeCommand,
+                      /*removeOld=*/false);
     SignalGuard guard;  // from the start: an interrupt while building stops at step 0 with a checkpoint
     const std::unique_ptr<SteppedScene> stepped = scene.makeStepped();
     stepped->build(named);
@@ -224,6 +227,7 @@ int resumeRun(const std::filesystem::path& dir, const ResumeOptions& options) {
   requireThreadsCanStart(threads);
   RunContext ctx{params, dir, 0, threads, options.quiet, options.log, 0.0, scene->name, options.stability};
   ctx.onResumeAccepted = rewriteSceneIni;
+  ctx.resumeCommand = options.resumeCommand;
   auto stepped = scene->makeStepped();
   return resumeSteppedScene(*stepped, ctx);
 }

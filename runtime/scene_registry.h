@@ -22,11 +22,14 @@ struct RunContext {
   bool quiet = false;   // no progress lines
   std::ostream* log = nullptr;  // progress and summaries (never null when run by the CLI)
   double checkpointEvery = 0.0;  // simulated seconds between checkpoints (0: only on SIGINT/SIGTERM)
-  std::string sceneName;         // the scene being run (checkpoints name it)
+  std::string sceneName{};       // the scene being run (checkpoints name it)
   bool stabilityReport = false;  // resume: report the checkpointed state's stability limit and stop
   bool overwrite = false;        // run: replace the run in outDir (else a folder holding one is refused)
   // resume: called once the checkpoint has been checked against the run (before any output changes)
   std::function<void()> onResumeAccepted = nullptr;
+  // what the interrupt message and the refusal of a folder holding a run tell the user to run, with DIR
+  // after it (a program of one's own that resumes its scenes names itself)
+  std::string resumeCommand = "icebond resume";
 };
 
 class SteppedScene;
@@ -102,11 +105,12 @@ void checkRunOptions(const SceneDefinition& scene, int vtkEvery, int threads, do
 // continues, appending to the outputs (truncated to the checkpoint first). The CLI and the Python
 // module both run it. Returns the exit code as runSteppedScene does.
 struct ResumeOptions {
-  int threads = 0;                 // 0: the checkpoint's (another count is not bitwise)
-  std::optional<double> duration;  // a new total simulated time [s]; scene.ini is rewritten with it
-  bool stability = false;          // report the checkpointed state's stability limit and stop
+  int threads = 0;                   // 0: the checkpoint's (another count is not bitwise)
+  std::optional<double> duration{};  // a new total simulated time [s]; scene.ini is rewritten with it
+  bool stability = false;            // report the checkpointed state's stability limit and stop
   bool quiet = false;
   std::ostream* log = nullptr;
+  std::string resumeCommand = "icebond resume";  // RunContext::resumeCommand of the resumed run
 };
 int resumeRun(const std::filesystem::path& dir, const ResumeOptions& options);
 

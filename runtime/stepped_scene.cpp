@@ -88,8 +88,8 @@ int advance(SteppedScene& scene, const RunContext& ctx, DriverState d, const std
     writeRunCheckpoint(scene, ctx, sceneName, d);  // flushes the outputs
     scene.writeSummary(ctx, false);
     std::cerr << "icebond: " << (exitCode == 128 + SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)")
-              << " at t = " << scene.time() << " s; checkpoint written; continue with: icebond resume "
-              << ctx.outDir.string() << "\n";
+              << " at t = " << scene.time() << " s; checkpoint written; continue with: " << ctx.resumeCommand
+              << " " << ctx.outDir.string() << "\n";
     return exitCode;
   }
   progress.finish(scene.time());
