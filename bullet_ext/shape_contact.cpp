@@ -1,6 +1,8 @@
 #include "bullet_ext/shape_contact.h"
 
+#include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/CollisionShapes/btConeShape.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
 #include <BulletCollision/CollisionShapes/btConvexShape.h>
@@ -223,6 +225,24 @@ SphereContact sphereVsShape(const Eigen::Vector3d& centre, double radius, const 
       break;
   }
   return vsConvex(centre, radius, static_cast<const btConvexShape&>(*ps.shape), ps.pose);
+}
+
+double smallestClearance(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii,
+                         const btCollisionObject& body) {
+  const btCollisionShape& shape = *body.getCollisionShape();
+  double clearance = 1e300;
+  auto against = [&](const btCollisionShape& part, const btTransform& pose) {
+    for (std::size_t i = 0; i < centres.size(); ++i)
+      clearance = std::min(clearance, -sphereVsShape(centres[i], radii[i], part, pose).overlap);
+  };
+  if (shape.isCompound()) {
+    const auto& compound = static_cast<const btCompoundShape&>(shape);
+    for (int c = 0; c < compound.getNumChildShapes(); ++c)
+      against(*compound.getChildShape(c), body.getWorldTransform() * compound.getChildTransform(c));
+  } else {
+    against(shape, body.getWorldTransform());
+  }
+  return clearance;
 }
 
 }  // namespace icebond::btx

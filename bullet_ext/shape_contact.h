@@ -5,6 +5,9 @@
 #include <Eigen/Geometry>
 #include <LinearMath/btTransform.h>
 
+#include <vector>
+
+class btCollisionObject;
 class btCollisionShape;
 class btConvexShape;
 
@@ -55,5 +58,10 @@ inline double planeSignedDistance(const Eigen::Vector3d& p, const PreparedShape&
 // a hull's leaves, taken from its bounding box, end here.
 bool certainlyApart(const Eigen::Vector3d& centre, double radius, const PreparedShape& ps);
 SphereContact sphereVsShape(const Eigen::Vector3d& centre, double radius, const PreparedShape& shape);
+
+// The smallest clearance between any of the spheres and a body's shape (each child of a compound),
+// negative where one overlaps it [m]: how a scene places ice a gap from a hull.
+double smallestClearance(const std::vector<Eigen::Vector3d>& centres, const std::vector<double>& radii,
+                         const btCollisionObject& body);
 
 }  // namespace icebond::btx

@@ -56,6 +56,9 @@ done
 # a second run into a folder that holds one is refused, naming this program's resume
 if "$buoy" run "$work/buoy_full" 2>"$work/refused.err"; then echo "a run over a run was not refused"; exit 1; fi
 grep -qF "continue it with \`$buoy resume $work/buoy_full\`" "$work/refused.err"
+# an unknown key is refused, named, before any output
+if "$buoy" run "$work/buoy_bad" no-such-key=1 2>"$work/bad.err"; then echo "an unknown key was not refused"; exit 1; fi
+grep -q "no-such-key" "$work/bad.err" && test ! -e "$work/buoy_bad"
 # and the run did what it is for: ice on the buoy, bonds broken, columns fed, snapshots written
 summary="$work/buoy_full/summary.ini"
 grep -q '^complete=true' "$summary"

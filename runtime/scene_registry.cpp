@@ -232,4 +232,45 @@ int resumeRun(const std::filesystem::path& dir, const ResumeOptions& options) {
   return resumeSteppedScene(*stepped, ctx);
 }
 
+int sceneMain(int argc, char** argv, const std::string& sceneName, const SceneMainOptions& options) {
+  const std::string program = argc > 0 ? argv[0] : sceneName;
+  const std::string command = argc > 1 ? argv[1] : "";
+  try {
+    const SceneDefinition& scene = findSceneOrThrow(sceneName);
+    Parameters params;
+    scene.declare(params);
+    if (command == "help") {
+      params.printHelp(std::cout);
+      return 0;
+    }
+    if (command == "resume" && (argc == 3 || argc == 4)) {
+      ResumeOptions o;
+      o.log = &std::cout;
+      o.resumeCommand = program + " resume";
+      if (argc == 4) {
+        double duration = 0.0;
+        if (parseDecimal(argv[3], duration) != DecimalParse::Ok)
+          throw ParameterError(std::string("parameter 'duration' = ") + argv[3] + " is not a number");
+        o.duration = duration;
+      }
+      return resumeRun(argv[2], o);
+    }
+    if (command != "run" || argc < 3) {
+      std::cerr << "usage: " << program << " run DIR [key=value ...] | resume DIR [DURATION] | help\n";
+      return 2;
+    }
+    for (int k = 3; k < argc; ++k) params.setAssignment(argv[k]);
+    checkRunOptions(scene, options.vtkEvery, 0, options.checkpointEvery);
+    RunContext ctx{params, argv[2]};
+    ctx.vtkEvery = options.vtkEvery;
+    ctx.log = &std::cout;
+    ctx.checkpointEvery = options.checkpointEvery;
+    ctx.resumeCommand = program + " resume";
+    return runScene(scene, params, ctx);
+  } catch (const std::exception& e) {
+    std::cerr << program << ": " << e.what() << "\n";
+    return 2;
+  }
+}
+
 }  // namespace icebond::scenes

@@ -114,4 +114,15 @@ struct ResumeOptions {
 };
 int resumeRun(const std::filesystem::path& dir, const ResumeOptions& options);
 
+// The command line of a program of one's own around the stepped scene registered as `sceneName`:
+//   PROGRAM run DIR [key=value ...]   a run into DIR (snapshots and checkpoints as in `options`)
+//   PROGRAM resume DIR [DURATION]     continues it from its checkpoint, to a new end time [s] if given
+//   PROGRAM help                      the scene's keys, defaults and ranges
+// An interrupted run names `PROGRAM resume DIR`. Bad input is printed after the program's name: exit 2.
+struct SceneMainOptions {
+  int vtkEvery = 0;              // a snapshot every N output samples (0: none)
+  double checkpointEvery = 0.0;  // simulated seconds between checkpoints (0: only on SIGINT/SIGTERM)
+};
+int sceneMain(int argc, char** argv, const std::string& sceneName, const SceneMainOptions& options = {});
+
 }  // namespace icebond::scenes

@@ -604,22 +604,12 @@ void SparIceScene::build(const RunContext& ctx) {
   }
   // move the sheet along x so that its nearest sphere is exactly `ice-gap` from the hull surface
   // (the hcp edge is ragged, and the cone meets the ice above and below the waterline)
-  double shift = 0.0;
-  {
-    const auto& compound = static_cast<const btCompoundShape&>(*m_hull->body().getCollisionShape());
-    double clearance = 1e300;
-    for (std::size_t i = 0; i < st.size(); ++i)
-      for (int c = 0; c < compound.getNumChildShapes(); ++c) {
-        const btx::SphereContact sc =
-            btx::sphereVsShape(st.position[i], st.radius[i], *compound.getChildShape(c),
-                               m_hull->body().getWorldTransform() * compound.getChildTransform(c));
-        clearance = std::min(clearance, -sc.overlap);
-      }
-    // a shift dx along x changes the clearance by about dx sin(alpha), alpha the hull surface's angle from
-    // the horizontal at the waterline (40 deg on the Arctic Spar's cone; 90 deg on a cylinder)
-    shift = (clearance - p.getReal("ice-gap")) / (m_profile.stations().empty() ? 1.0 : waterlineSurfaceSine(m_profile));
-    for (auto& x : st.position) x.x() += shift;
-  }
+  const double clearance = btx::smallestClearance(st.position, st.radius, m_hull->body());
+  // a shift dx along x changes the clearance by about dx sin(alpha), alpha the hull surface's angle from
+  // the horizontal at the waterline (40 deg on the Arctic Spar's cone; 90 deg on a cylinder)
+  const double shift =
+      (clearance - p.getReal("ice-gap")) / (m_profile.stations().empty() ? 1.0 : waterlineSurfaceSine(m_profile));
+  for (auto& x : st.position) x.x() += shift;
   m_feed->shiftBoundary(shift);
   m_initialParticles = st.size();
   // the time step: given, or a fixed fraction of the lattice's stability limit (its stiffest mode,

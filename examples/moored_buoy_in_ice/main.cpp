@@ -5,7 +5,6 @@
 //   moored_buoy_in_ice run DIR [key=value ...]  |  resume DIR [DURATION]  |  help
 #include <algorithm>
 #include <cmath>
-#include <iostream>
 #include <optional>
 
 #include "bullet_ext/shape_contact.h"
@@ -79,19 +78,10 @@ class BuoyInIce final : public SteppedScene {
     ps.addInteraction(m_feed);
     // the sheet's ragged edge 2 cm from the hull: each pass moves it by its clearance less 2 cm, which
     // closes at most that much normal to a sloped hull, so the passes approach the gap from outside
-    const btRigidBody& body = m_hull->body();
-    const auto& hull = static_cast<const btCompoundShape&>(*body.getCollisionShape());
     for (int pass = 0; pass < 6; ++pass) {
-      double clearance = 1e300;
-      for (int c = 0; c < hull.getNumChildShapes(); ++c) {
-        const btCollisionShape& part = *hull.getChildShape(c);
-        const btTransform pose = body.getWorldTransform() * hull.getChildTransform(c);
-        for (std::size_t i = 0; i < st.size(); ++i)
-          clearance =
-              std::min(clearance, -btx::sphereVsShape(st.position[i], st.radius[i], part, pose).overlap);
-      }
-      for (auto& x : st.position) x.x() += clearance - 0.02;
-      m_feed->shiftBoundary(clearance - 0.02);
+      const double move = btx::smallestClearance(st.position, st.radius, m_hull->body()) - 0.02;
+      for (auto& x : st.position) x.x() += move;
+      m_feed->shiftBoundary(move);
     }
     // within half the lattice's stability limit, a whole number of steps per sample (exact sample times)
     m_world->setTimeStep(m_interval / std::ceil(m_interval / ice::stableLatticeTimeStep(ps, *m_bonds)));
@@ -202,34 +192,8 @@ const SceneRegistrar kBuoyInIce(SceneDefinition{
 
 }  // namespace
 
+// run DIR [key=value ...] | resume DIR [DURATION] | help: a snapshot every 20 samples, a checkpoint every
+// 0.25 s simulated and at the end (so that a run can be extended)
 int main(int argc, char** argv) {
-  const std::string command = argc > 1 ? argv[1] : "";
-  try {
-    const std::string resume = std::string(argv[0]) + " resume";  // what an interrupted run says to type
-    Parameters p;
-    declareBuoyInIce(p);
-    if (command == "help") return p.printHelp(std::cout), 0;
-    if (command == "resume" && argc > 2) {  // threads and run options as the checkpoint recorded them
-      ResumeOptions o{.log = &std::cout, .resumeCommand = resume};
-      if (argc > 3) o.duration = std::stod(argv[3]);  // a new end time [s]
-      return resumeRun(argv[2], o);
-    }
-    if (command != "run" || argc < 3) {
-      std::cerr << "usage: moored_buoy_in_ice run DIR [key=value ...] | resume DIR [DURATION] | help\n";
-      return 2;
-    }
-    for (int k = 3; k < argc; ++k) p.setAssignment(argv[k]);
-    // a snapshot every 20 samples; a checkpoint every 0.25 s simulated and at the end (a run can go on)
-    const RunContext ctx{.params = p,
-                         .outDir = argv[2],
-                         .vtkEvery = 20,
-                         .log = &std::cout,
-                         .checkpointEvery = 0.25,
-                         .resumeCommand = resume};
-    // checks the keys, builds the scene, writes scene.ini, then runs the installed loop
-    return runScene(findSceneOrThrow("buoy-in-ice"), p, ctx);
-  } catch (const std::exception& e) {
-    std::cerr << "moored_buoy_in_ice: " << e.what() << "\n";
-    return 2;
-  }
+  return sceneMain(argc, argv, "buoy-in-ice", {.vtkEvery = 20, .checkpointEvery = 0.25});
 }
