@@ -14,7 +14,7 @@ void Material::validate() const {
   requireRange("material '" + name + "' youngs-modulus", youngsModulus, 0.0, false, 1e15, true);
   requireRange("material '" + name + "' poisson-ratio", poissonRatio, -1.0, false, 0.5, false);
   requireRange("material '" + name + "' density", density, 0.0, false, 1e6, true);
-  requireRange("material '" + name + "' restitution", restitution, 0.0, false, 1.0, true);
+  requireRange("material '" + name + "' restitution", restitution, kMinRestitution, true, 1.0, true);
   requireRange("material '" + name + "' friction", friction, 0.0, true, 1e3, true);
 }
 

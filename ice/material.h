@@ -4,6 +4,12 @@
 
 namespace icebond::ice {
 
+// The smallest coefficient of restitution a material takes. Below it the damped Hertz contact of
+// exact-hertz restitution hardly ends: at e = 0.01, 0.005, 0.002 it lasts 5.7, 8.4 and 14.4 undamped
+// Hertz durations (impact scene, measured 2026-12-25), at 0.001 more than the 20 the impact check
+// allows, and near 1e-6 the restitution ODE itself does not end.
+constexpr double kMinRestitution = 0.002;
+
 // Elastic and frictional properties of one material (ice, steel, seabed...).
 struct Material {
   std::string name = "ice";

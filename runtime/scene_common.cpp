@@ -26,7 +26,7 @@ void declareMaterial(Parameters& p, const std::string& prefix, const ice::Materi
   p.positive(prefix + "-youngs-modulus", d.youngsModulus, "Pa", what + " Young's modulus");
   p.real(prefix + "-poisson-ratio", d.poissonRatio, "-", what + " Poisson ratio", -1.0, 0.5, false, false);
   p.positive(prefix + "-density", d.density, "kg/m^3", what + " density");
-  p.real(prefix + "-restitution", d.restitution, "-", what + " coefficient of restitution", kMinRestitution, 1.0, true,
+  p.real(prefix + "-restitution", d.restitution, "-", what + " coefficient of restitution", ice::kMinRestitution, 1.0, true,
          true);
   p.real(prefix + "-friction", d.friction, "-", what + " Coulomb friction coefficient", 0.0, 10.0);
 }

@@ -13,11 +13,6 @@
 
 namespace icebond::scenes {
 
-// The smallest coefficient of restitution a material key takes. Below it the damped Hertz contact of
-// exact-hertz restitution hardly ends: at e = 0.01, 0.005, 0.002 it lasts 5.7, 8.4 and 14.4 undamped
-// Hertz durations (impact scene, measured 2026-12-25), at 0.001 more than the 20 the impact check
-// allows, and near 1e-6 the restitution ODE itself does not end.
-constexpr double kMinRestitution = 0.002;
 // Declares prefix-youngs-modulus, -poisson-ratio, -density, -restitution, -friction with the
 // material's values as defaults ("ice-youngs-modulus" ...).
 void declareMaterial(Parameters& p, const std::string& prefix, const ice::Material& defaults);
