@@ -139,7 +139,9 @@ inline SeriesStatistics seriesStatistics(const std::vector<double>& x, std::size
 inline std::string verdictText(const SeriesStatistics& s) {
   std::string t;
   auto add = [&](const std::string& part) { t += (t.empty() ? "" : "; ") + part; };
-  add(s.halvesAgree ? "halves agree" : "halves differ beyond 2 SE");
+  add(s.halvesAgree                              ? "halves agree"
+      : std::isfinite(s.halvesStandardError) ? "halves differ beyond 2 SE"
+                                             : "halves not comparable (a half's SE unknown)");
   add(s.trendSmall ? "trend < 1 SD" : "trend >= 1 SD");
   if (!std::isfinite(s.autocorrelationTime))
     add("autocorrelation time not measurable in the window");
