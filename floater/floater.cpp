@@ -606,7 +606,8 @@ std::string writeFloaterHydrodynamics(const FloaterModel& m, const std::filesyst
       }
       if (largest > 1e-12 * std::max(scale, 1.0) && largest > 0) pairs.emplace_back(i, j);
     }
-  auto unitScale = [&](int i, int j) { return rho * std::pow(1.0, 3 + (i >= 3) + (j >= 3)); };  // L = 1 m
+  // WAMIT's nondimensional Abar = A / (rho L^k), Bbar = B / (rho omega L^k), written with ULEN L = 1 m: rho alone
+  auto unitScale = [&](int, int) { return rho; };
   {
     std::ofstream out(dir / "hydrodynamics.1");
     if (!out) throw std::runtime_error("cannot write '" + (dir / "hydrodynamics.1").string() + "'");
@@ -654,7 +655,6 @@ std::string writeFloaterHydrodynamics(const FloaterModel& m, const std::filesyst
     line(INFINITY, 0.0, m.addedMassInfinite, nullptr);
   }
   // the summary: every DOF's A_ii(inf), then A_ii and B_ii at up to 6 frequencies spread over the range
-  const char* names[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   std::ostringstream s;
   s.precision(5);
   s << "hydrodynamic coefficients (" << pairs.size() << " nonzero DOF pairs"
@@ -674,7 +674,7 @@ std::string writeFloaterHydrodynamics(const FloaterModel& m, const std::filesyst
       s << "\n";
     }
   }
-  s << "  (" << names[0] << " .. " << names[5] << "; all pairs and frequencies in " << (dir / "hydrodynamics.1").string()
+  s << "  (surge .. yaw; all pairs and frequencies in " << (dir / "hydrodynamics.1").string()
     << " and hydrodynamics.csv)\n";
   return s.str();
 }
@@ -690,12 +690,11 @@ std::vector<std::string> FloaterModel::staticInstabilities() const {
   std::vector<std::string> out;
   const auto k = staticRestoring();
   const double buoyancy = definition.water.density * definition.water.gravity * displacement.volume;
-  const char* names[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   for (int i : {2, 3, 4}) {
     if (k[i] > 0) continue;
     std::ostringstream m;
     m.precision(6);
-    m << names[i] << ": ";
+    m << kDof[i] << ": ";
     if (i == 2) {
       m << "C33 + K33 = " << k[i] << " N/m";
     } else {
