@@ -1,6 +1,7 @@
 #include "ice/ice_feed.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -15,12 +16,18 @@ void IceFeedConfig::validate() const {
   requireRange("driven-rows", drivenColumns, 1, true, 1000, true);
   requireRange("ice-ramp-time", rampTime, 0.0, true, 1e4, true);
   requireRange("touch tolerance", touchTolerance, 0.0, true, 0.1, true);
+  if (beyondSheet()) {
+    requireRange("beyond sheet: characteristic length", beyond.characteristicLength, 0.0, false, 1e6, true);
+    requireRange("beyond sheet: row width", beyond.rowWidth, 0.0, false, 1e6, true);
+    if (pushAlongXOnly)
+      throw ParameterError("ice feed: the beyond sheet (feed-push = sheet) and the x-only push exclude each other");
+  }
   if (!(removeBeyondX == removeBeyondX) || !(removeBeyondAbsY > 0))
     throw ParameterError("ice feed: removal limits must be numbers (x) and positive (|y|)");
 }
 
 IceFeed::IceFeed(IceFeedConfig config, std::shared_ptr<BondSystem> bonds)
-    : m_config(config), m_bonds(std::move(bonds)) {
+    : m_config(config), m_bonds(std::move(bonds)), m_driveSpeed(config.speed) {
   m_config.validate();
   if (!m_bonds) throw ParameterError("ice feed: no bond system");
 }
@@ -44,6 +51,85 @@ void IceFeed::attachSheet(ParticleSystem& system, const IceSheetInfo& sheet) {
   }
   m_boundaryX = 1e300;
   for (std::uint32_t p : m_driven.front()) m_boundaryX = std::min(m_boundaryX, st.position[p].x());
+  m_section.clear();
+  m_restZ.clear();
+  if (!m_config.beyondSheet()) return;
+  // sections: the lattice rows (y = y0 + row p, the odd layers shifted by p / 3 < p)
+  const double rowPitch = sheet.diameter * std::sqrt(3.0) / 2.0;
+  double y0 = 1e300;
+  for (const auto& column : m_driven)
+    for (std::uint32_t p : column) y0 = std::min(y0, st.position[p].y());
+  std::uint32_t sections = 0;
+  for (const auto& column : m_driven) {
+    std::vector<std::uint32_t> ids;
+    for (std::uint32_t p : column) {
+      ids.push_back(std::uint32_t(std::floor((st.position[p].y() - y0) / rowPitch + 1e-6)));
+      sections = std::max(sections, ids.back() + 1);
+    }
+    m_section.push_back(std::move(ids));
+  }
+  std::vector<double> mass(sections, 0.0);
+  m_restZ.assign(sections, 0.0);
+  for (std::size_t c = 0; c < m_driven.size(); ++c)
+    for (std::size_t q = 0; q < m_driven[c].size(); ++q) {
+      const std::uint32_t p = m_driven[c][q], s = m_section[c][q];
+      mass[s] += st.mass[p];
+      m_restZ[s] += st.mass[p] * st.position[p].z();
+    }
+  for (std::uint32_t s = 0; s < sections; ++s) m_restZ[s] = mass[s] > 0.0 ? m_restZ[s] / mass[s] : 0.0;
+}
+
+void IceFeed::semiInfiniteEndLoads(double k, double l, double heave, double slope, double& force, double& moment) {
+  const double beta = 1.0 / (std::sqrt(2.0) * l);
+  force = -(k / beta) * (heave + slope / (2.0 * beta));
+  moment = -(k / beta) * (heave / (2.0 * beta) + slope / (2.0 * beta * beta));
+}
+
+void IceFeed::addForces(ParticleSystem& system, double dt) {
+  if (!m_config.beyondSheet() || m_driven.empty()) return;
+  auto& st = system.store();
+  const std::size_t sections = m_restZ.size();
+  for (auto* v : {&m_sumMass, &m_sumZ, &m_sumVx, &m_sumFx, &m_sumRotation, &m_count}) v->assign(sections, 0.0);
+  m_ends.assign(sections, SectionEnd{});
+  // the sections' heave, rotation about y (the particles' mean: bonds hold them together), x momentum
+  // and x force, in a fixed order
+  for (std::size_t c = 0; c < m_driven.size(); ++c)
+    for (std::size_t q = 0; q < m_driven[c].size(); ++q) {
+      const std::uint32_t p = m_driven[c][q], s = m_section[c][q];
+      const double m = st.mass[p];
+      const Eigen::Quaterniond& o = st.orientation[p];
+      m_sumMass[s] += m;
+      m_sumZ[s] += m * st.position[p].z();
+      m_sumVx[s] += m * st.velocity[p].x();
+      m_sumFx[s] += st.force[p].x();
+      m_sumRotation[s] += 2.0 * std::atan2(o.y(), o.w());
+      m_count[s] += 1.0;
+    }
+  // the beyond sheet begins at the lattice's continuum edge, half a pitch upstream of the edge column:
+  // a = n D / 2 upstream of a section's centroid, n the driven columns. Its heave there is w + a phi, and
+  // its end force F and moment M act on the centroid as F and M + a F
+  const double k = m_config.beyond.foundationModulus * m_config.beyond.rowWidth;
+  const double lever = 0.5 * double(m_config.drivenColumns) * m_pitch;
+  for (std::size_t s = 0; s < sections; ++s) {
+    if (m_count[s] == 0.0) continue;
+    SectionEnd& e = m_ends[s];
+    // a rotation about +y lowers the downstream side: the slope into the beyond sheet (along -x) is +rotation
+    e.rotation = m_sumRotation[s] / m_count[s];
+    e.heave = m_sumZ[s] / m_sumMass[s] - m_restZ[s] + lever * e.rotation;
+    semiInfiniteEndLoads(k, m_config.beyond.characteristicLength, e.heave, e.rotation, e.force, e.moment);
+    e.moment += lever * e.force;
+  }
+  // the end loads (heave force by mass, moment shared equally), and the x drive: each section's x
+  // force made m (v - vx_mean) / dt, so that its mean x velocity is the drift speed after this step
+  for (std::size_t c = 0; c < m_driven.size(); ++c)
+    for (std::size_t q = 0; q < m_driven[c].size(); ++q) {
+      const std::uint32_t p = m_driven[c][q], s = m_section[c][q];
+      const double m = st.mass[p], share = m / m_sumMass[s];
+      const double meanVx = m_sumVx[s] / m_sumMass[s];
+      st.force[p].x() += m * (m_driveSpeed - meanVx) / dt - share * m_sumFx[s];
+      st.force[p].z() += share * m_ends[s].force;
+      st.torque[p].y() += m_ends[s].moment / m_count[s];
+    }
 }
 
 double IceFeed::speedAt(double time) const {
@@ -53,6 +139,8 @@ double IceFeed::speedAt(double time) const {
 }
 
 void IceFeed::drive(ParticleSystem& system, double speed) {
+  m_driveSpeed = speed;
+  if (m_config.beyondSheet()) return;  // addForces drives the sections
   auto& v = system.store().velocity;
   for (const auto& column : m_driven)
     for (std::uint32_t p : column) v[p].x() = speed;
@@ -94,6 +182,7 @@ void IceFeed::insertColumn(ParticleSystem& system) {
   auto& st = system.store();
   const PeriodicBox& box = system.config().periodic;
   const std::vector<std::uint32_t> edge = m_driven.front();
+  const bool sections = m_config.beyondSheet();
   std::vector<std::uint32_t> fresh;
   fresh.reserve(edge.size());
   for (std::uint32_t e : edge) {
@@ -122,16 +211,27 @@ void IceFeed::insertColumn(ParticleSystem& system) {
   for (std::uint32_t p : m_driven.back()) st.flags[p] &= std::uint8_t(~drivenFlags());
   m_driven.pop_back();
   m_driven.insert(m_driven.begin(), std::move(fresh));
+  if (sections) {  // the new column's particles are copies of the edge's: the same sections
+    std::vector<std::uint32_t> ids = m_section.front();
+    m_section.pop_back();
+    m_section.insert(m_section.begin(), std::move(ids));
+  }
   m_fedParticles += edge.size();
   ++m_fedColumns;
 }
 
 void IceFeed::remapParticles(const IndexMap& oldToNew, std::size_t) {
-  for (auto& column : m_driven) {
+  const bool sections = m_config.beyondSheet();
+  for (std::size_t c = 0; c < m_driven.size(); ++c) {
+    auto& column = m_driven[c];
     std::size_t w = 0;
-    for (std::uint32_t p : column)
-      if (oldToNew[p] != kIndexRemoved) column[w++] = oldToNew[p];
+    for (std::size_t q = 0; q < column.size(); ++q)
+      if (oldToNew[column[q]] != kIndexRemoved) {
+        if (sections) m_section[c][w] = m_section[c][q];
+        column[w++] = oldToNew[column[q]];
+      }
     column.resize(w);
+    if (sections) m_section[c].resize(w);
   }
 }
 
@@ -146,6 +246,11 @@ void IceFeed::saveState(StateWriter& out) const {
   out.write(m_fedColumns);
   out.write(m_removedParticles);
   out.write(m_removedMass);
+  if (m_config.beyondSheet()) {  // (absent otherwise: the rigid and x pushes' checkpoints are unchanged)
+    for (const auto& c : m_section) out.writeVector(c);
+    out.writeVector(m_restZ);
+    out.write(m_driveSpeed);
+  }
 }
 
 void IceFeed::loadState(StateReader& in) {
@@ -160,6 +265,12 @@ void IceFeed::loadState(StateReader& in) {
   in.read(m_fedColumns);
   in.read(m_removedParticles);
   in.read(m_removedMass);
+  if (m_config.beyondSheet()) {
+    m_section.resize(m_driven.size());
+    for (auto& c : m_section) in.readVector(c);
+    in.readVector(m_restZ);
+    in.read(m_driveSpeed);
+  }
 }
 
 }  // namespace icebond::ice

@@ -273,8 +273,10 @@ void declareSparIce(Parameters& p) {
          "width/2 + 2 D are removed)", {"periodic", "free"});
   p.real("ice-gap", 0.02, "m", "initial clearance between the nearest ice particle and the hull", 0.0, 50.0);
   p.integer("driven-rows", 2, "upstream lattice columns moved at the drift speed (the pushing boundary)", 1, 50);
-  p.text("feed-push", "rigid", "the driven columns: rigid (their whole motion prescribed) or x (only their velocity "
-         "along the drift; heave, sway and rotation follow the forces)", {"rigid", "x"});
+  p.text("feed-push", "rigid", "the driven columns: rigid (their whole motion prescribed), x (only their velocity "
+         "along the drift; heave, sway and rotation follow the forces) or sheet (each lattice row's mean velocity along "
+         "the drift held; heave and tilt restrained by the end stiffness of the semi-infinite floating sheet beyond "
+         "the boundary; docs/ice_feed.md)", {"rigid", "x", "sheet"});
   p.real("ice-elastic-modulus", 4e9, "Pa", "the sheet's elastic modulus E (macro; with ice-flexural-strength the bonds "
          "are calibrated to it on the four-point beam, cached; also the particles' contact modulus; the default is the "
          "paper's base ice; 0 with ice-flexural-strength = 0: the micro bond keys)", 0.0, 1e12);
@@ -582,6 +584,8 @@ void SparIceScene::build(const RunContext& ctx) {
     st.velocity[i] = {fc.rampTime > 0.0 ? 0.0 : speed, 0, 0};
   fc.drivenColumns = int(p.getInteger("driven-rows"));
   fc.pushAlongXOnly = p.getText("feed-push") == "x";
+  if (p.getText("feed-push") == "sheet")
+    fc.beyond = {water.density * water.gravity, m_domain.characteristicLength, rowPitch};
   fc.insert = p.getText("feed") == "yes";
   fc.removeBeyondX = x0 + m_domain.downstreamLength;
   if (!periodic) fc.removeBeyondAbsY = 0.5 * m_domain.width + 2.0 * d;

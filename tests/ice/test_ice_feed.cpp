@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -204,4 +205,141 @@ TEST(IceFeed, TheSpeedRampMovesTheDrivenColumnsByItsIntegral) {
     f.step();
   }
   EXPECT_NEAR(st.position[edge].x() - x0, 0.5 * kSpeed * ramp, 1e-9);
+}
+
+namespace {
+
+// A floating strip (periodic along y), held at its -x end by the feed at rest (speed 0), with a
+// downward line load on its +x edge column, relaxed (relaxLoadedStrip below): the sheet's make, and the
+// means over the last quarter of the relaxation of the edge column's heave and of the first beyond-sheet
+// section's end heave and rotation
+struct LoadedStrip {
+  double thickness = 0.5, bondModulus = 1.4e7;  // [m], [Pa]: l about 2 m, 10 pitches
+  int rows = 4;  // (the periodic width must hold 3 neighbour cells)
+  double edgeHeave = 0.0, boundaryHeave = 0.0, boundaryRotation = 0.0;  // [m], [m], [rad]
+};
+
+class EdgeLineLoad final : public ParticleInteraction {
+ public:
+  EdgeLineLoad(std::vector<std::uint32_t> edge, double total) : m_edge(std::move(edge)), m_total(total) {}
+  void addForces(ParticleSystem& s, double) override {
+    for (std::uint32_t p : m_edge) s.store().force[p].z() -= m_total / double(m_edge.size());
+  }
+
+ private:
+  std::vector<std::uint32_t> m_edge;
+  double m_total;
+};
+
+// -c m v on every particle: relaxes the strip's heave and pitch on the water (period about 1.3 s,
+// otherwise damped only by the quadratic drag) without changing the static state
+class ViscousDamping final : public ParticleInteraction {
+ public:
+  explicit ViscousDamping(double rate) : m_rate(rate) {}
+  void addForces(ParticleSystem& s, double) override {
+    auto& st = s.store();
+    for (std::size_t p = 0; p < st.size(); ++p) st.force[p] -= m_rate * st.mass[p] * st.velocity[p];
+  }
+
+ private:
+  double m_rate;
+};
+
+LoadedStrip relaxLoadedStrip(double length, double load, IceFeedConfig::BeyondSheet beyond, double seconds) {
+  LoadedStrip out;
+  const double d = sheetParticleDiameter(out.thickness, 3), r = 0.5 * d, rowPitch = d * std::sqrt(3.0) / 2.0;
+  const double width = out.rows * rowPitch;
+  ParticleSystemConfig c;
+  c.water.enabled = true;
+  c.periodic.periodicY = true;
+  c.periodic.lower = {-1e6, -0.5 * width};
+  c.periodic.upper = {1e6, 0.5 * width};
+  ParticleSystem system(c);
+  BondSystemConfig bc;
+  bc.breakable = false;
+  auto bonds = std::make_shared<BondSystem>(bc);
+  IceSheetSpec spec;
+  spec.thickness = out.thickness;
+  spec.layers = 3;
+  spec.lengthX = length;
+  spec.rows = out.rows;
+  spec.origin = {0.0, -0.5 * width - r + rowPitch / 3.0};
+  spec.bond.youngsModulus = out.bondModulus;
+  spec.bond.dampingRatio = 0.3;
+  const IceSheetInfo sheet = buildIceSheet(system, *bonds, spec);
+  system.addInteraction(bonds);
+  IceFeedConfig fc;
+  fc.speed = 0.0;
+  fc.insert = false;
+  if (beyond.foundationModulus > 0) beyond.rowWidth = rowPitch;
+  fc.beyond = beyond;
+  auto feed = std::make_shared<IceFeed>(fc, bonds);
+  feed->attachSheet(system, sheet);
+  system.addInteraction(feed);
+  const int lastColumn = *std::max_element(sheet.column.begin(), sheet.column.end());
+  std::vector<std::uint32_t> edge;
+  for (std::size_t q = 0; q < sheet.particleCount; ++q)
+    if (sheet.column[q] == lastColumn) edge.push_back(std::uint32_t(sheet.firstParticle + q));
+  auto& st = system.store();
+  auto meanZ = [&](const std::vector<std::uint32_t>& ps) {
+    double z = 0;
+    for (std::uint32_t p : ps) z += st.position[p].z();
+    return z / double(ps.size());
+  };
+  const double edgeRest = meanZ(edge);
+  system.addInteraction(std::make_shared<EdgeLineLoad>(edge, load * width));
+  // about critical for the heave mode, omega = sqrt(rho_w g / (rho_i h)) = 4.7 rad/s
+  system.addInteraction(std::make_shared<ViscousDamping>(10.0));
+  const double dt = 0.1 * d / std::sqrt(out.bondModulus / 900.0);
+  const long steps = std::lround(seconds / dt);
+  double sum = 0, sumB = 0, sumR = 0;
+  long n = 0;
+  for (long s = 0; s < steps; ++s) {
+    system.computeForces(dt);
+    system.integrate(dt);
+    system.commit((s + 1) * dt);
+    if (s >= 3 * steps / 4) {
+      sum += meanZ(edge) - edgeRest;
+      if (!feed->sectionEnds().empty()) {
+        sumB += feed->sectionEnds()[0].heave;
+        sumR += feed->sectionEnds()[0].rotation;
+      }
+      ++n;
+    }
+  }
+  out.edgeHeave = sum / double(n);
+  out.boundaryHeave = sumB / double(n);
+  out.boundaryRotation = sumR / double(n);
+  return out;
+}
+
+}  // namespace
+
+// A semi-infinite floating sheet under a line load P at its edge heaves w0 = 2 P beta / k there (Hetenyi
+// 1946). The reference is IceBond's own lattice: a strip 6 l long (beta L = 4.2; the far end's effect
+// e^(-4.2) = 1.5 %), whose edge heave gives the lattice's beta. A strip only l or 2 l long, ended by the
+// beyond sheet with that beta, must heave as the long one; clamped (the rigid push) it heaves far less.
+TEST(IceFeed, TheBeyondSheetGivesAShortSheetTheEdgeHeaveOfASemiInfiniteOne) {
+  icebond::testing::OneThread one;
+  const double k = 1025.0 * 9.81, load = 100.0, relax = 5.0;  // [N/m^3], [N/m], [s]
+  LoadedStrip probe;
+  // l from the plate formula with the lattice's four-point-beam modulus (docs/calibration.md: 3.985 GPa
+  // for bonds of 3.4188 GPa): only the strips' lengths are set by it
+  const double sheetModulus = probe.bondModulus * 3.98534e9 / 3.4188e9;
+  const double l = std::pow(sheetModulus * std::pow(probe.thickness, 3) / (12.0 * (1 - 0.3 * 0.3) * k), 0.25);
+  const LoadedStrip longStrip = relaxLoadedStrip(6.0 * l, load, {}, relax);
+  const double beta = k * -longStrip.edgeHeave / (2.0 * load), lattice = 1.0 / (std::sqrt(2.0) * beta);
+  // the lattice in plane strain is stiffer than the formula with the beam's modulus (docs/ice_feed.md)
+  std::printf("l: formula %.4f m, the long strip's %.4f m (edge heave %.6f m, formula %.6f m)\n", l, lattice,
+              longStrip.edgeHeave, -2.0 * load / (k * std::sqrt(2.0) * l));
+  const LoadedStrip clamped = relaxLoadedStrip(l, load, {}, relax);
+  EXPECT_GT(clamped.edgeHeave, 0.2 * longStrip.edgeHeave) << "the clamp at l holds the edge up";
+  for (double length : {1.0, 2.0}) {
+    const LoadedStrip s = relaxLoadedStrip(length * l, load, {k, lattice, 0.0}, relax);
+    std::printf("L = %.0f l: edge heave %.6f m (long strip %.6f), at the boundary heave %.6f m, rotation %.6f rad\n",
+                length, s.edgeHeave, longStrip.edgeHeave, s.boundaryHeave, s.boundaryRotation);
+    EXPECT_NEAR(s.edgeHeave, longStrip.edgeHeave, 0.03 * -longStrip.edgeHeave) << "L = " << length << " l";
+  }
+  const LoadedStrip nominal = relaxLoadedStrip(l, load, {k, l, 0.0}, relax);
+  std::printf("L = l, the beyond sheet with the formula's l: edge heave %.6f m\n", nominal.edgeHeave);
 }

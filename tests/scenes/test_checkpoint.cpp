@@ -330,3 +330,22 @@ TEST(Checkpoint, ResumedHalfWayThroughTheSpeedRampIsBitwise) {
   fs::remove_all(whole);
   fs::remove_all(split);
 }
+
+// The beyond-sheet push (feed-push = sheet) keeps its sections, rest levels and drive speed in the
+// checkpoint: a run checkpointed before a column is fed (2 m/s: one every 0.38 s) resumes to the
+// uninterrupted run's bytes.
+TEST(Checkpoint, ResumedWithTheBeyondSheetPushIsBitwise) {
+  const fs::path whole = freshDir("sheet_whole"), split = freshDir("sheet_split");
+  const std::string push = kCase + " feed-push=sheet";
+  auto r = runCli("run spar-ice --out " + whole.string() + push + " --set duration=0.5");
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = runCli("run spar-ice --out " + split.string() + push + " --set duration=0.2 --checkpoint-every 0.2");
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = runCli("resume " + split.string() + " --duration 0.5 -q");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(fileText(whole / "timeseries.csv"), fileText(split / "timeseries.csv"));
+  EXPECT_EQ(fileText(whole / "broken_bonds.csv"), fileText(split / "broken_bonds.csv"));
+  EXPECT_EQ(fileText(whole / "summary.ini"), fileText(split / "summary.ini"));
+  fs::remove_all(whole);
+  fs::remove_all(split);
+}
