@@ -10,6 +10,7 @@
 
 #include "common/decimal.h"
 #include "hydro/axisymmetric_radiation.h"
+#include "hydro/dof_names.h"
 #include "hydro/morison_drag.h"
 #include "hydro/radiation_memory.h"
 #include "hydro/simple_loads.h"
@@ -26,7 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kDof[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+constexpr const auto& kDof = hydro::kDofNames;
 
 std::string num(double v) { return formatShortest(v); }
 std::string num4(double v) {

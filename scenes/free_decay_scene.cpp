@@ -9,6 +9,7 @@
 
 #include "bullet_ext/hull_body.h"
 #include "bullet_ext/ice_world.h"
+#include "hydro/dof_names.h"
 #include "hydro/morison_drag.h"
 #include "hydro/radiation_memory.h"
 #include "hydro/simple_loads.h"
@@ -22,7 +23,7 @@
 namespace icebond::scenes {
 
 namespace {
-const char* kDofNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+using hydro::kDofNames;
 // Jang & Kim 2021, Table 2 (sway and roll by symmetry)
 const double kPaperPeriod[6] = {272.3, 272.3, 24.7, 39.0, 39.0, 0.0};
 }  // namespace
@@ -255,8 +256,7 @@ void declareFreeDecay(Parameters& p) {
   p.text("floater", "arctic-spar",
          "floater definition file (docs/floaters.md); arctic-spar: the shipped reference Arctic Spar; design: the "
          "built-in design calculation with the design keys below");
-  p.text("dof", "heave", "degree of freedom given the initial offset",
-         {"surge", "sway", "heave", "roll", "pitch", "yaw"});
+  p.text("dof", "heave", "degree of freedom given the initial offset", {kDofNames.begin(), kDofNames.end()});
   p.real("offset", f.offset, "m or deg",
          "initial offset in that DOF (m for surge/sway/heave, deg for roll/pitch/yaw)", -50.0, 50.0);
   p.real("duration", f.duration, "s", "simulated time (0: 8 predicted periods of the DOF)", 0.0, 1e6);

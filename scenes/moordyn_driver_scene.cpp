@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "common/decimal.h"
+#include "hydro/dof_names.h"
 #include "hydro/hull_dynamics.h"
 #include "mooring/moordyn_reader.h"
 #include "mooring/mooring_system.h"
@@ -25,7 +26,7 @@
 namespace icebond::scenes {
 namespace {
 
-const char* kDof[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+constexpr const auto& kDof = hydro::kDofNames;
 
 // Prescribed 6-DOF motion of the vessel reference point [m, rad].
 class PrescribedMotion {

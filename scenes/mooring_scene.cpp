@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "hydro/dof_names.h"
 #include "mooring/arctic_spar_mooring.h"
 #include "mooring/moordyn_reader.h"
 #include "runtime/output.h"
@@ -99,7 +100,7 @@ int runStatic(const RunContext& ctx) {
   }
   // 6x6 stiffness at rest and at the mean offset
   {
-    const char* dof[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+    const auto& dof = hydro::kDofNames;
     std::ofstream out(ctx.outDir / "stiffness_6x6.csv");
     out << "state,row,surge,sway,heave,roll,pitch,yaw\n" << std::setprecision(10);
     for (int state = 0; state < 2; ++state) {
