@@ -314,38 +314,32 @@ TEST(Checkpoint, AFinishedImpactResumesToTheSameOutputs) {
   fs::remove_all(d);
 }
 
+// spar-ice with `args` (a --set list) run to `whole` seconds, and run to `half` with a checkpoint there
+// then resumed to `whole`: the two write the same time series, break log and summary, byte for byte.
+static void expectSparIceResumesBitwise(const std::string& name, const std::string& args, double half, double whole) {
+  const fs::path one = freshDir(name + "_whole"), split = freshDir(name + "_split");
+  auto r = runCli("run spar-ice --out " + one.string() + args + " --set duration=" + std::to_string(whole));
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = runCli("run spar-ice --out " + split.string() + args + " --set duration=" + std::to_string(half) +
+             " --checkpoint-every " + std::to_string(half));
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = runCli("resume " + split.string() + " --duration " + std::to_string(whole) + " -q");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"timeseries.csv", "broken_bonds.csv", "summary.ini"})
+    EXPECT_EQ(fileText(one / f), fileText(split / f)) << f;
+  fs::remove_all(one);
+  fs::remove_all(split);
+}
+
 // The drift-speed ramp (ice-ramp-time) is a function of time alone: a run checkpointed half-way through
 // its ramp resumes to the uninterrupted run's bytes.
 TEST(Checkpoint, ResumedHalfWayThroughTheSpeedRampIsBitwise) {
-  const fs::path whole = freshDir("ramp_whole"), split = freshDir("ramp_split");
-  const std::string ramp = kCase + " ice-ramp-time=0.2";
-  auto r = runCli("run spar-ice --out " + whole.string() + ramp + " --set duration=0.3");
-  ASSERT_EQ(r.code, 0) << r.output;
-  r = runCli("run spar-ice --out " + split.string() + ramp + " --set duration=0.1 --checkpoint-every 0.1");
-  ASSERT_EQ(r.code, 0) << r.output;
-  r = runCli("resume " + split.string() + " --duration 0.3 -q");
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(fileText(whole / "timeseries.csv"), fileText(split / "timeseries.csv"));
-  EXPECT_EQ(fileText(whole / "broken_bonds.csv"), fileText(split / "broken_bonds.csv"));
-  fs::remove_all(whole);
-  fs::remove_all(split);
+  expectSparIceResumesBitwise("ramp", kCase + " ice-ramp-time=0.2", 0.1, 0.3);
 }
 
 // The beyond-sheet push (feed-push = sheet) keeps its sections, rest levels and drive speed in the
 // checkpoint: a run checkpointed before a column is fed (2 m/s: one every 0.38 s) resumes to the
 // uninterrupted run's bytes.
 TEST(Checkpoint, ResumedWithTheBeyondSheetPushIsBitwise) {
-  const fs::path whole = freshDir("sheet_whole"), split = freshDir("sheet_split");
-  const std::string push = kCase + " feed-push=sheet";
-  auto r = runCli("run spar-ice --out " + whole.string() + push + " --set duration=0.5");
-  ASSERT_EQ(r.code, 0) << r.output;
-  r = runCli("run spar-ice --out " + split.string() + push + " --set duration=0.2 --checkpoint-every 0.2");
-  ASSERT_EQ(r.code, 0) << r.output;
-  r = runCli("resume " + split.string() + " --duration 0.5 -q");
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(fileText(whole / "timeseries.csv"), fileText(split / "timeseries.csv"));
-  EXPECT_EQ(fileText(whole / "broken_bonds.csv"), fileText(split / "broken_bonds.csv"));
-  EXPECT_EQ(fileText(whole / "summary.ini"), fileText(split / "summary.ini"));
-  fs::remove_all(whole);
-  fs::remove_all(split);
+  expectSparIceResumesBitwise("sheet", kCase + " feed-push=sheet", 0.2, 0.5);
 }
