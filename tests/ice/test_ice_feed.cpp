@@ -329,7 +329,7 @@ TEST(IceFeed, TheBeyondSheetGivesAShortSheetTheEdgeHeaveOfASemiInfiniteOne) {
   const double l = std::pow(sheetModulus * std::pow(probe.thickness, 3) / (12.0 * (1 - 0.3 * 0.3) * k), 0.25);
   const LoadedStrip longStrip = relaxLoadedStrip(6.0 * l, load, {}, relax);
   const double beta = k * -longStrip.edgeHeave / (2.0 * load), lattice = 1.0 / (std::sqrt(2.0) * beta);
-  // the lattice in plane strain is stiffer than the formula with the beam's modulus (docs/ice_feed.md)
+  // (the edge heave is 7.4 % below the formula's: the lattice is not exactly the Winkler plate; docs/ice_feed.md)
   std::printf("l: formula %.4f m, the long strip's %.4f m (edge heave %.6f m, formula %.6f m)\n", l, lattice,
               longStrip.edgeHeave, -2.0 * load / (k * std::sqrt(2.0) * l));
   const LoadedStrip clamped = relaxLoadedStrip(l, load, {}, relax);
