@@ -1,7 +1,6 @@
 #include "ice/bond_store.h"
 
 #include <cstring>
-#include <cstring>
 #include <limits>
 #include <string>
 
@@ -35,7 +34,13 @@ std::size_t BondStore::add(std::uint32_t i, std::uint32_t j, double length, cons
   requirePositive("bond particle radius", radiusI);
   requirePositive("bond particle radius", radiusJ);
   if (i > j) std::swap(i, j);
-  constantsIndex.push_back(constantsRow({t, radiusI, radiusJ, massI, massJ, inertiaI, inertiaJ}));
+  const BondType& bt = types[t];
+  BondConstants c;
+  c.section = bondSection(radiusI, radiusJ, bt.radiusMultiplier);
+  c.stiffness = bondStiffness(c.section, bt.youngsModulus, bt.poissonRatio, radiusI, radiusJ);
+  c.damping = bondDamping(c.stiffness, bt.dampingRatio, massI * massJ / (massI + massJ),
+                          inertiaI * inertiaJ / (inertiaI + inertiaJ));
+  constantsIndex.push_back(constantsRow(t, c));
   first.push_back(i);
   second.push_back(j);
   type.push_back(t);
@@ -49,30 +54,45 @@ std::size_t BondStore::add(std::uint32_t i, std::uint32_t j, double length, cons
   return first.size() - 1;
 }
 
-std::uint32_t BondStore::constantsRow(const ConstantsKey& key) {
-  if (m_constantsCache.size() != kConstantsCacheSize) m_constantsCache.assign(kConstantsCacheSize, {});
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the key's bits
-  auto mix = [&h](double x) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &x, sizeof bits);
-    h = (h ^ bits) * 1099511628211ull;
-  };
-  h = (h ^ key.type) * 1099511628211ull;
-  for (double x : {key.radiusI, key.radiusJ, key.massI, key.massJ, key.inertiaI, key.inertiaJ}) mix(x);
-  ConstantsCacheEntry& e = m_constantsCache[(h ^ (h >> 32)) % kConstantsCacheSize];
-  if (e.row != ~0u && e.key == key) return e.row;
+namespace {
+std::uint64_t rowHash(std::uint16_t type, const BondConstants& c) {
+  static_assert(sizeof(BondConstants) == 12 * sizeof(double), "BondConstants is 12 doubles without padding");
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the type and the constants' bits
+  h = (h ^ type) * 1099511628211ull;
+  std::uint64_t bits[12];
+  std::memcpy(bits, &c, sizeof bits);
+  for (std::uint64_t x : bits) h = (h ^ x) * 1099511628211ull;
+  return h;
+}
+}  // namespace
+
+void BondStore::indexRows() {
+  m_rowsByValue.clear();
+  m_rowType.assign(constants.size(), 0);
+  std::vector<char> seen(constants.size(), 0);
+  for (std::size_t b = 0; b < size(); ++b) {
+    const std::uint32_t r = constantsIndex[b];
+    if (seen[r]) continue;
+    seen[r] = 1;
+    m_rowType[r] = type[b];
+    m_rowsByValue.emplace(rowHash(type[b], constants[r]), r);
+  }
+  m_rowsIndexed = true;
+}
+
+std::uint32_t BondStore::constantsRow(std::uint16_t t, const BondConstants& c) {
+  if (!m_rowsIndexed) indexRows();
+  const std::uint64_t h = rowHash(t, c);
+  for (auto [it, end] = m_rowsByValue.equal_range(h); it != end; ++it)
+    if (m_rowType[it->second] == t && std::memcmp(&constants[it->second], &c, sizeof c) == 0) return it->second;
   if (constants.size() >= std::numeric_limits<std::uint32_t>::max())
     throw ParameterError("bonds: at most 2^32 - 1 distinct bond constants");
-  const BondType& bt = types[key.type];
-  BondConstants c;
-  c.section = bondSection(key.radiusI, key.radiusJ, bt.radiusMultiplier);
-  c.stiffness = bondStiffness(c.section, bt.youngsModulus, bt.poissonRatio, key.radiusI, key.radiusJ);
-  c.damping = bondDamping(c.stiffness, bt.dampingRatio, key.massI * key.massJ / (key.massI + key.massJ),
-                          key.inertiaI * key.inertiaJ / (key.inertiaI + key.inertiaJ));
   constants.push_back(c);
-  e.key = key;
-  e.row = std::uint32_t(constants.size() - 1);
-  return e.row;
+  m_rowType.push_back(t);
+  const auto r = std::uint32_t(constants.size() - 1);
+  m_rowsByValue.emplace(h, r);
+  ++m_constantsVersion;
+  return r;
 }
 
 void BondStore::reserve(std::size_t n) {
@@ -82,7 +102,8 @@ void BondStore::reserve(std::size_t n) {
 }
 
 void BondStore::clear() {
-  constantsIndex.clear(); constants.clear(); m_constantsCache.clear();
+  constantsIndex.clear(); constants.clear();
+  m_rowsByValue.clear(); m_rowType.clear(); m_rowsIndexed = false; ++m_constantsVersion;
   first.clear(); second.clear(); type.clear(); restLength.clear(); normal.clear(); normalForce.clear();
   shearForce.clear(); twistMoment.clear(); bendMoment.clear(); status.clear();
 }
@@ -118,6 +139,20 @@ void BondStore::compact(const std::vector<std::uint32_t>& keep, std::size_t n) {
   compactRows(restLength, keep, n); compactRows(constantsIndex, keep, n); compactRows(normal, keep, n); compactRows(normalForce, keep, n);
   compactRows(shearForce, keep, n); compactRows(twistMoment, keep, n); compactRows(bendMoment, keep, n);
   compactRows(status, keep, n);
+  // rows no bond uses any more are dropped (the order kept), so the index rebuilt from the bonds
+  // is the whole table, here as after a load
+  std::vector<std::uint32_t> row(constants.size(), kIndexRemoved);
+  for (std::uint32_t r : constantsIndex) row[r] = 0;
+  std::uint32_t kept = 0;
+  for (std::size_t r = 0; r < row.size(); ++r)
+    if (row[r] == 0) row[r] = kept++;
+  if (kept == constants.size()) return;
+  for (std::size_t r = 0; r < row.size(); ++r)
+    if (row[r] != kIndexRemoved) constants[row[r]] = constants[r];
+  constants.resize(kept);
+  for (std::uint32_t& r : constantsIndex) r = row[r];
+  m_rowsIndexed = false;
+  ++m_constantsVersion;
 }
 
 void BondStore::saveState(StateWriter& out) const {
@@ -141,7 +176,6 @@ void BondStore::loadState(StateReader& in) {
   }
   in.readVector(first); in.readVector(second); in.readVector(type); in.readVector(restLength);
   in.readVector(constantsIndex); in.readVector(constants); readColumn(in, normal);
-  m_constantsCache.clear();  // rows for new bonds are found afresh (sharing rows is only a saving)
   in.readVector(normalForce); readColumn(in, shearForce); in.readVector(twistMoment);
   readColumn(in, bendMoment); in.readVector(status);
   const std::size_t n = first.size();
@@ -152,6 +186,8 @@ void BondStore::loadState(StateReader& in) {
     if (t >= types.size()) throw CheckpointError("checkpoint is corrupt: a bond refers to a missing type");
   for (std::uint32_t c : constantsIndex)
     if (c >= constants.size()) throw CheckpointError("checkpoint is corrupt: a bond refers to missing constants");
+  m_rowsIndexed = false;
+  ++m_constantsVersion;
 }
 
 }  // namespace icebond::ice

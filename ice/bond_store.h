@@ -7,6 +7,7 @@
 // (docs/bonds.md, "Memory").
 #include <Eigen/Core>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "common/state_stream.h"
@@ -60,7 +61,11 @@ struct BondStore {
 
   // --- types and the distinct constants of their bonds ---
   std::vector<BondType> types;
-  std::vector<BondConstants> constants;  // (distinct constants)
+  // (distinct constants: each row is used by at least one bond, and no two rows of one type are
+  // equal; a compaction keeps the rows' order)
+  std::vector<BondConstants> constants;
+  // Changes whenever `constants` does (rows added, dropped or read), for tables derived from it.
+  std::uint64_t constantsVersion() const { return m_constantsVersion; }
 
   std::size_t size() const { return first.size(); }
   // Constants of bond b, from its type and the two particles' radii, masses and moments of inertia at creation.
@@ -101,20 +106,16 @@ struct BondStore {
   void loadState(StateReader& in);
 
  private:
-  // the constants rows of the last few distinct creation inputs (bitwise), so that bonds with the
-  // same inputs share a row: direct-mapped, so a polydisperse set costs at most one row per bond
-  struct ConstantsKey {
-    std::uint16_t type = 0;
-    double radiusI = 0, radiusJ = 0, massI = 0, massJ = 0, inertiaI = 0, inertiaJ = 0;
-    bool operator==(const ConstantsKey&) const = default;
-  };
-  static constexpr std::size_t kConstantsCacheSize = 64;
-  struct ConstantsCacheEntry {
-    ConstantsKey key;
-    std::uint32_t row = ~0u;  // ~0: empty
-  };
-  std::vector<ConstantsCacheEntry> m_constantsCache;
-  std::uint32_t constantsRow(const ConstantsKey& key);
+  // The rows by value: a new bond whose constants equal a row of its type (bit for bit) shares that
+  // row. The index is a function of the bonds and their rows alone (rebuilt after a load or a
+  // compaction), so a store read from a checkpoint shares rows exactly as the one that wrote it: a
+  // resumed run keeps one row for a sheet of equal spheres, and writes the same checkpoint bytes.
+  std::uint32_t constantsRow(std::uint16_t type, const BondConstants& c);
+  void indexRows();
+  std::unordered_multimap<std::uint64_t, std::uint32_t> m_rowsByValue;  // hash of (type, constants) -> row
+  std::vector<std::uint16_t> m_rowType;  // each row's bond type
+  bool m_rowsIndexed = false;
+  std::uint64_t m_constantsVersion = 0;
 };
 
 }  // namespace icebond::ice

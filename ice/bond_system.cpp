@@ -311,7 +311,7 @@ std::size_t BondSystem::evaluateBonds(ParticleSystem& system, std::uint32_t acti
 
 void BondSystem::refreshLaneConstants() {
   const BondStore& B = m_bonds;
-  if (m_laneConstantsRows == B.constants.size()) return;
+  if (m_laneConstantsVersion == B.constantsVersion()) return;
   m_laneConstants.assign(B.constants.size(), BondLaneConstants{});
   std::vector<char> filled(B.constants.size(), 0);
   for (std::size_t b = 0; b < B.size(); ++b) {  // a row belongs to one type (it is part of the row's key)
@@ -325,7 +325,7 @@ void BondSystem::refreshLaneConstants() {
                           c.section.area,     c.section.radius,  c.section.inertia, c.section.polarInertia,
                           t.tensileStrength,  t.shearStrength};
   }
-  m_laneConstantsRows = B.constants.size();
+  m_laneConstantsVersion = B.constantsVersion();
 }
 
 void BondSystem::addForces(ParticleSystem& system, double dt) {
@@ -524,7 +524,7 @@ void BondSystem::loadState(StateReader& in) {
   in.read(m_updates);
   in.readVector(m_events);
   m_chunksDirty = true;
-  m_laneConstantsRows = ~std::size_t(0);
+  m_laneConstantsVersion = ~std::uint64_t(0);
 }
 
 }  // namespace icebond::ice

@@ -115,7 +115,7 @@ class BondSystem : public ParticleInteraction {
   std::vector<BondBreakEvent> m_events;
   // per constants row: what the batched law and its stress test read (ice/bond_batch.h)
   std::vector<BondLaneConstants> m_laneConstants;
-  std::size_t m_laneConstantsRows = ~std::size_t(0);  // rows they were made for (~0: none)
+  std::uint64_t m_laneConstantsVersion = ~std::uint64_t(0);  // BondStore::constantsVersion they were made for (~0: none)
 };
 
 }  // namespace icebond::ice

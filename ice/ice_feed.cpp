@@ -89,7 +89,7 @@ void IceFeed::addForces(ParticleSystem& system, double dt) {
   if (!m_config.beyondSheet() || m_driven.empty()) return;
   auto& st = system.store();
   const std::size_t sections = m_restZ.size();
-  for (auto* v : {&m_sumMass, &m_sumZ, &m_sumVx, &m_sumFx, &m_sumRotation, &m_count}) v->assign(sections, 0.0);
+  m_sums.assign(sections, SectionSums{});
   m_ends.assign(sections, SectionEnd{});
   // the sections' heave, rotation about y (the particles' mean: bonds hold them together), x momentum
   // and x force, in a fixed order
@@ -98,12 +98,13 @@ void IceFeed::addForces(ParticleSystem& system, double dt) {
       const std::uint32_t p = m_driven[c][q], s = m_section[c][q];
       const double m = st.mass[p];
       const Eigen::Quaterniond& o = st.orientation[p];
-      m_sumMass[s] += m;
-      m_sumZ[s] += m * st.position[p].z();
-      m_sumVx[s] += m * st.velocity[p].x();
-      m_sumFx[s] += st.force[p].x();
-      m_sumRotation[s] += 2.0 * std::atan2(o.y(), o.w());
-      m_count[s] += 1.0;
+      SectionSums& sum = m_sums[s];
+      sum.mass += m;
+      sum.massZ += m * st.position[p].z();
+      sum.momentumX += m * st.velocity[p].x();
+      sum.forceX += st.force[p].x();
+      sum.rotation += 2.0 * std::atan2(o.y(), o.w());
+      sum.count += 1.0;
     }
   // the beyond sheet begins at the lattice's continuum edge, half a pitch upstream of the edge column:
   // a = n D / 2 upstream of a section's centroid, n the driven columns. Its heave there is w + a phi, and
@@ -111,11 +112,12 @@ void IceFeed::addForces(ParticleSystem& system, double dt) {
   const double k = m_config.beyond.foundationModulus * m_config.beyond.rowWidth;
   const double lever = 0.5 * double(m_config.drivenColumns) * m_pitch;
   for (std::size_t s = 0; s < sections; ++s) {
-    if (m_count[s] == 0.0) continue;
+    const SectionSums& sum = m_sums[s];
+    if (sum.count == 0.0) continue;
     SectionEnd& e = m_ends[s];
     // a rotation about +y lowers the downstream side: the slope into the beyond sheet (along -x) is +rotation
-    e.rotation = m_sumRotation[s] / m_count[s];
-    e.heave = m_sumZ[s] / m_sumMass[s] - m_restZ[s] + lever * e.rotation;
+    e.rotation = sum.rotation / sum.count;
+    e.heave = sum.massZ / sum.mass - m_restZ[s] + lever * e.rotation;
     semiInfiniteEndLoads(k, m_config.beyond.characteristicLength, e.heave, e.rotation, e.force, e.moment);
     e.moment += lever * e.force;
   }
@@ -124,11 +126,12 @@ void IceFeed::addForces(ParticleSystem& system, double dt) {
   for (std::size_t c = 0; c < m_driven.size(); ++c)
     for (std::size_t q = 0; q < m_driven[c].size(); ++q) {
       const std::uint32_t p = m_driven[c][q], s = m_section[c][q];
-      const double m = st.mass[p], share = m / m_sumMass[s];
-      const double meanVx = m_sumVx[s] / m_sumMass[s];
-      st.force[p].x() += m * (m_driveSpeed - meanVx) / dt - share * m_sumFx[s];
+      const SectionSums& sum = m_sums[s];
+      const double m = st.mass[p], share = m / sum.mass;
+      const double meanVx = sum.momentumX / sum.mass;
+      st.force[p].x() += m * (m_driveSpeed - meanVx) / dt - share * sum.forceX;
       st.force[p].z() += share * m_ends[s].force;
-      st.torque[p].y() += m_ends[s].moment / m_count[s];
+      st.torque[p].y() += m_ends[s].moment / sum.count;
     }
 }
 
@@ -161,8 +164,9 @@ void IceFeed::commit(ParticleSystem& system, double) {
 #pragma omp parallel for schedule(static) reduction(| : any) if (n > 1024)
   for (long i = 0; i < n; ++i) {
     const Eigen::Vector3d& x = position[i];
-    // never the driven edge
-    const bool out = (x.x() > beyondX || std::abs(x.y()) > beyondAbsY) && !(flags[i] & kParticlePrescribed);
+    // never the driven edge (nor another prescribed particle)
+    const bool out = (x.x() > beyondX || std::abs(x.y()) > beyondAbsY) &&
+                     !(flags[i] & (kParticleFeedEdge | kParticlePrescribed));
     remove[i] = out;
     any |= int(out);
   }

@@ -94,8 +94,8 @@ class IceFeed final : public ParticleInteraction {
  private:
   void insertColumn(ParticleSystem& system);
   std::uint8_t drivenFlags() const {
-    if (m_config.beyondSheet()) return 0;  // the sections' loads and x drive come from addForces
-    return std::uint8_t(kParticlePrescribed | (m_config.pushAlongXOnly ? kParticlePrescribedXOnly : 0));
+    if (m_config.beyondSheet()) return kParticleFeedEdge;  // the sections' loads and x drive come from addForces
+    return std::uint8_t(kParticleFeedEdge | kParticlePrescribed | (m_config.pushAlongXOnly ? kParticlePrescribedXOnly : 0));
   }
 
   IceFeedConfig m_config;
@@ -111,7 +111,10 @@ class IceFeed final : public ParticleInteraction {
   std::vector<double> m_restZ;
   double m_driveSpeed = 0.0;
   std::vector<SectionEnd> m_ends;
-  std::vector<double> m_sumMass, m_sumZ, m_sumVx, m_sumFx, m_sumRotation, m_count;
+  struct SectionSums {
+    double mass = 0.0, massZ = 0.0, momentumX = 0.0, forceX = 0.0, rotation = 0.0, count = 0.0;
+  };
+  std::vector<SectionSums> m_sums;  // scratch of addForces, per section
   std::uint64_t m_fedParticles = 0, m_fedColumns = 0, m_removedParticles = 0;
   double m_removedMass = 0.0;
   std::vector<std::uint8_t> m_remove;  // scratch: removal mask

@@ -18,6 +18,8 @@ enum ParticleFlags : std::uint8_t {
   // with kParticlePrescribed: only the x velocity is held; y, z and the rotation follow the forces (a push
   // along the drift that neither clamps the edge's heave nor its rotation)
   kParticlePrescribedXOnly = 1u << 3,
+  // held by the ice feed (its driven columns, whatever the push; ice/ice_feed.h): the feed never removes it
+  kParticleFeedEdge = 1u << 4,
 };
 
 struct ParticleStore {

@@ -17,6 +17,8 @@
 #include "ice/particle_system.h"
 
 using namespace icebond::ice;
+using icebond::StateReader;
+using icebond::StateWriter;
 
 // These systems have at most a few hundred particles: one thread inside each test.
 using icebond::testing::OneThread;
@@ -342,4 +344,63 @@ TEST(BondSystem, BreaksAndRemovalsNeedNoNeighbourRebuildAndChangeNoBit) {
   EXPECT_EQ(kept.particles, rebuilt.particles);
   EXPECT_EQ(rebuilt.builds, 400u);
   EXPECT_LT(kept.builds, kept.broken / 4) << "a break must not cost a rebuild";
+}
+
+// Bonds with equal constants share one row (BondStore::constants), and they still do after the store
+// is written and read back (a resumed run) and after a compaction: a fed sheet of equal spheres keeps
+// one row, so the batched law keeps its uniform constants, and a resumed run writes the same bytes as
+// the uninterrupted one.
+TEST(BondStore, EqualBondsShareOneConstantsRowAcrossACheckpointAndACompaction) {
+  BondType weak;
+  BondType strong = weak;
+  strong.tensileStrength *= 2.0;  // the same constants, another type: a row of its own
+  auto fresh = [&] {
+    BondStore s;
+    s.addType(weak);
+    s.addType(strong);
+    return s;
+  };
+  const Eigen::Vector3d n = Eigen::Vector3d::UnitX();
+  auto addEqual = [&](BondStore& s, std::uint32_t i, std::uint16_t type = 0) {
+    return s.add(i, i + 1, 1.0, n, type, 0.5, 0.5, 2.0, 2.0, 0.2, 0.2);
+  };
+  BondStore whole = fresh();
+  for (std::uint32_t i = 0; i < 4; ++i) addEqual(whole, i);
+  whole.add(10, 11, 1.0, n, 0, 0.25, 0.5, 1.0, 2.0, 0.1, 0.2);  // another radius: a second row
+  ASSERT_EQ(whole.constants.size(), 2u);
+  ASSERT_EQ(whole.constantsIndex, (std::vector<std::uint32_t>{0, 0, 0, 0, 1}));
+
+  // written and read back, then a bond with the first constants: it takes row 0, as without the split
+  StateWriter written;
+  whole.saveState(written);
+  BondStore resumed = fresh();
+  StateReader reader(written.bytes());
+  resumed.loadState(reader);
+  const std::uint64_t versionAfterLoad = resumed.constantsVersion();
+  addEqual(whole, 20);
+  addEqual(resumed, 20);
+  EXPECT_EQ(resumed.constants.size(), 2u);
+  EXPECT_EQ(resumed.constantsIndex.back(), 0u);
+  EXPECT_EQ(resumed.constantsVersion(), versionAfterLoad) << "no row was added";
+  StateWriter a, b;
+  whole.saveState(a);
+  resumed.saveState(b);
+  EXPECT_EQ(a.bytes(), b.bytes());
+
+  // the other type gets its own row although its constants are equal
+  addEqual(resumed, 30, 1);
+  EXPECT_EQ(resumed.constants.size(), 3u);
+  EXPECT_EQ(resumed.constantsIndex.back(), 2u);
+
+  // a compaction that drops every bond of row 1 drops the row; the rows after it move up
+  std::vector<std::uint32_t> keep{0, 1, 2, 3, kIndexRemoved, 4, 5};
+  resumed.compact(keep, 6);
+  EXPECT_EQ(resumed.constants.size(), 2u);
+  EXPECT_EQ(resumed.constantsIndex, (std::vector<std::uint32_t>{0, 0, 0, 0, 0, 1}));
+  EXPECT_EQ(resumed.types[resumed.type[5]].tensileStrength, strong.tensileStrength);
+  // and the index after the compaction still finds both rows
+  addEqual(resumed, 40);
+  addEqual(resumed, 50, 1);
+  EXPECT_EQ(resumed.constants.size(), 2u);
+  EXPECT_EQ(resumed.constantsIndex, (std::vector<std::uint32_t>{0, 0, 0, 0, 0, 1, 0, 1}));
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -33,7 +34,7 @@ struct FedSheet {
   IceSheetInfo sheet;
   double time = 0.0;
 
-  explicit FedSheet(double removalX) {
+  explicit FedSheet(double removalX, const std::function<void(IceFeedConfig&)>& tweak = {}) {
     const double d = sheetParticleDiameter(2.0, 3), r = 0.5 * d, rowPitch = d * std::sqrt(3.0) / 2.0;
     const double width = kRows * rowPitch;
     ParticleSystemConfig c;
@@ -57,6 +58,7 @@ struct FedSheet {
     fc.speed = kSpeed;
     fc.drivenColumns = 2;
     fc.removeBeyondX = removalX;
+    if (tweak) tweak(fc);
     feed = std::make_shared<IceFeed>(fc, bonds);
     feed->attachSheet(*system, sheet);
     system->addInteraction(feed);
@@ -134,6 +136,43 @@ TEST(IceFeed, CountStaysBoundedOverManyTransitsAndEveryParticleIsAccountedFor) {
   std::printf("[ice feed] largest bond stress after %.2f s: %.3g Pa (sigma_c %.3g Pa)\n", f.time, maxSigma,
               f.bonds->bonds().types[0].tensileStrength);
   EXPECT_LT(maxSigma, 0.1 * f.bonds->bonds().types[0].tensileStrength);
+}
+
+// Removal beyond free lateral edges never takes a particle of the driven columns, whatever the push:
+// the rigid one prescribes their motion, the beyond sheet (feed-push = sheet) only loads them, and both
+// mark them as the feed's edge. A |y| limit inside the sheet removes its outer rows at the first commit
+// except the driven columns' particles there.
+TEST(IceFeed, RemovalBeyondTheLateralEdgesSparesTheDrivenColumnsWhateverThePush) {
+  icebond::testing::OneThread one;
+  const double rowPitch = sheetParticleDiameter(2.0, 3) * std::sqrt(3.0) / 2.0;
+  const double limitY = 0.25 * kRows * rowPitch;
+  for (bool beyondSheet : {false, true}) {
+    SCOPED_TRACE(beyondSheet ? "feed-push = sheet" : "feed-push = rigid");
+    FedSheet f(1e6, [&](IceFeedConfig& c) {
+      c.removeBeyondAbsY = limitY;
+      if (beyondSheet) c.beyond = {1025.0 * 9.81, 20.0, rowPitch};
+    });
+    const std::size_t column = f.feed->columnSize();
+    ASSERT_EQ(column, std::size_t(kRows * 3));
+    const auto& st = f.system->store();
+    std::size_t outsideBefore = 0, drivenOutside = 0;
+    for (std::size_t p = 0; p < st.size(); ++p)
+      if (std::abs(st.position[p].y()) > limitY) {
+        ++outsideBefore;
+        drivenOutside += (st.flags[p] & kParticleFeedEdge) ? 1 : 0;
+      }
+    ASSERT_GT(drivenOutside, 0u);
+    ASSERT_GT(outsideBefore, 2 * drivenOutside);
+    f.step();
+    EXPECT_EQ(f.feed->removedParticles(), outsideBefore - drivenOutside);
+    EXPECT_EQ(f.feed->columnSize(), column) << "the edge column keeps every particle";
+    std::size_t edge = 0;
+    for (std::size_t p = 0; p < st.size(); ++p) {
+      edge += (st.flags[p] & kParticleFeedEdge) ? 1 : 0;
+      if (std::abs(st.position[p].y()) > limitY) EXPECT_TRUE(st.flags[p] & kParticleFeedEdge) << "particle " << p;
+    }
+    EXPECT_EQ(edge, 2 * column) << "both driven columns";
+  }
 }
 
 TEST(IceFeed, FedColumnsAndThePeriodicSeamAreBondedLikeTheInterior) {

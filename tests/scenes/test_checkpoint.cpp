@@ -318,14 +318,15 @@ TEST(Checkpoint, AFinishedImpactResumesToTheSameOutputs) {
 // then resumed to `whole`: the two write the same time series, break log and summary, byte for byte.
 static void expectSparIceResumesBitwise(const std::string& name, const std::string& args, double half, double whole) {
   const fs::path one = freshDir(name + "_whole"), split = freshDir(name + "_split");
-  auto r = runCli("run spar-ice --out " + one.string() + args + " --set duration=" + std::to_string(whole));
+  const std::string every = " --checkpoint-every " + std::to_string(half);
+  auto r = runCli("run spar-ice --out " + one.string() + args + " --set duration=" + std::to_string(whole) + every);
   ASSERT_EQ(r.code, 0) << r.output;
-  r = runCli("run spar-ice --out " + split.string() + args + " --set duration=" + std::to_string(half) +
-             " --checkpoint-every " + std::to_string(half));
+  r = runCli("run spar-ice --out " + split.string() + args + " --set duration=" + std::to_string(half) + every);
   ASSERT_EQ(r.code, 0) << r.output;
   r = runCli("resume " + split.string() + " --duration " + std::to_string(whole) + " -q");
   ASSERT_EQ(r.code, 0) << r.output;
-  for (const char* f : {"timeseries.csv", "broken_bonds.csv", "summary.ini"})
+  // the checkpoint too: the state at the end, bonds and their constants rows included, is the same bytes
+  for (const char* f : {"timeseries.csv", "broken_bonds.csv", "summary.ini", "checkpoint.bin"})
     EXPECT_EQ(fileText(one / f), fileText(split / f)) << f;
   fs::remove_all(one);
   fs::remove_all(split);
