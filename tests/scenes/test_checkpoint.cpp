@@ -315,7 +315,8 @@ TEST(Checkpoint, AFinishedImpactResumesToTheSameOutputs) {
 }
 
 // spar-ice with `args` (a --set list) run to `whole` seconds, and run to `half` with a checkpoint there
-// then resumed to `whole`: the two write the same time series, break log and summary, byte for byte.
+// then resumed to `whole`: the two write the same time series, break log, summary and final checkpoint,
+// byte for byte.
 static void expectSparIceResumesBitwise(const std::string& name, const std::string& args, double half, double whole) {
   const fs::path one = freshDir(name + "_whole"), split = freshDir(name + "_split");
   const std::string every = " --checkpoint-every " + std::to_string(half);
